@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.25)
+project(docksim VERSION 0.1.0 LANGUAGES CXX)
+
+option(DOCKSIM_NATIVE "Compile with -march=native (fastest; results may differ in the last bits across CPUs)" ON)
+option(DOCKSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(DOCKSIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json REQUIRED)
+
+# Flags shared by every docksim target.
+add_library(docksim_flags INTERFACE)
+target_compile_features(docksim_flags INTERFACE cxx_std_20)
+# GCC 12 reports false -Wmaybe-uninitialized / -Wrestrict inside Eigen AVX-512 and libstdc++.
+target_compile_options(docksim_flags INTERFACE -Wall -Wextra -Wpedantic -Wno-maybe-uninitialized -Wno-restrict
+  $<$<CONFIG:Release>:-O3>)
+if(DOCKSIM_NATIVE)
+  target_compile_options(docksim_flags INTERFACE $<$<CONFIG:Release,RelWithDebInfo>:-march=native>)
+endif()
+
+add_subdirectory(engine)
+add_subdirectory(tools)
+
+if(DOCKSIM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(DOCKSIM_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

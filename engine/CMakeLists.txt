@@ -1,0 +1,24 @@
+# libdocksim: everything physical. Bullet is linked privately: its types never reach the
+# public headers in include/docksim.
+add_library(docksim
+  src/io/error.cpp
+  src/io/yaml_reader.cpp
+  src/io/csv_io.cpp
+  src/io/trajectory_io.cpp
+  src/vehicle/vehicle.cpp
+  src/vehicle/vehicle_yaml.cpp
+  src/hydrodynamics/hydrodynamics.cpp
+  src/thrusters/thrusters.cpp
+  src/currents/current.cpp
+  src/util/random.cpp
+  src/sim/kinematics.cpp
+  src/sim/model.cpp
+  src/sim/state.cpp
+  src/sim/body_acceleration.cpp
+  src/sim/simulator.cpp
+  src/physics/physics_world.cpp
+)
+target_include_directories(docksim PUBLIC include PRIVATE src)
+target_link_libraries(docksim
+  PUBLIC Eigen3::Eigen docksim_flags
+  PRIVATE PkgConfig::BULLET yaml-cpp fmt::fmt)

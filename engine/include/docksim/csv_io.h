@@ -1,0 +1,43 @@
+// docksim — CSV in and out. Reading checks every cell and names file:line:col on error;
+// writing goes to a temporary file renamed into place on commit(), so a failed or
+// interrupted run never leaves a half-written output.
+#pragma once
+
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace docksim {
+
+struct CsvTable {
+  std::string file;
+  std::vector<std::string> header;
+  std::vector<std::vector<double>> rows;  // every row has header.size() finite numbers
+  std::vector<int> row_lines;             // 1-based line of each row in the file
+};
+
+// Reads a CSV with a header line and numeric rows. Blank lines and lines starting with '#'
+// are skipped. Throws LoadError.
+CsvTable read_numeric_csv(const std::string& path);
+
+// A file written through a temporary name and renamed into place by commit().
+// Without commit() (e.g. an exception) the temporary is removed and `path` is untouched.
+class AtomicFile {
+ public:
+  explicit AtomicFile(std::string path);
+  ~AtomicFile();
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+  std::ofstream& out() { return out_; }
+  void commit();  // throws std::runtime_error if the write or the rename failed
+
+ private:
+  std::string path_, tmp_;
+  std::ofstream out_;
+  bool committed_ = false;
+};
+
+// Shortest text that reads back to the same double ("%.17g" trimmed by std::to_chars).
+std::string format_double(double v);
+
+}  // namespace docksim

@@ -1,0 +1,37 @@
+// docksim — Model: everything constant during a run, compiled once (MuJoCo's mjModel).
+#pragma once
+
+#include <memory>
+
+#include "docksim/current.h"
+#include "docksim/hydrodynamics.h"
+#include "docksim/types.h"
+#include "docksim/vehicle.h"
+
+namespace docksim {
+
+struct SimDef {
+  Mode mode = Mode::kSixDof;
+  double physics_step = 0.01;    // Bullet substep h [s] (> 0)
+  double control_step = 0.5;     // command hold time [s]; an integer multiple of physics_step
+  double water_density = 1028.0; // rho [kg/m^3]
+  double gravity = 9.81;         // g [m/s^2]
+};
+SimDef default_sim_def();
+
+struct Model {
+  VehicleDef vehicle;
+  CurrentDef current;
+  SimDef sim;
+  // Derived, filled by compile_model:
+  HydroModel hydro;
+  Eigen::Matrix<double, 6, Eigen::Dynamic> allocation;  // thrust_allocation(vehicle)
+  int substeps_per_control = 0;  // control_step / physics_step
+  double bullet_mass = 0.0;      // m_b = m + M_A(0,0)   [kg]   (what contacts see)
+  Vec3 bullet_inertia = Vec3::Zero();  // diag(I_o) + diag(M_A rotational) [kg m^2]
+};
+
+// Checks the definitions (throws std::invalid_argument naming the field) and derives the rest.
+std::shared_ptr<const Model> compile_model(VehicleDef vehicle, CurrentDef current, SimDef sim);
+
+}  // namespace docksim

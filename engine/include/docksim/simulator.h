@@ -1,0 +1,55 @@
+// docksim — Simulator: advances a State by one control step of the Model.
+//
+// Each control step holds the commands and runs N = control_step / physics_step Bullet
+// substeps. Bullet's pre-tick callback runs the stages of one substep:
+//   thrusters -> current -> hydrodynamic wrench -> force on the Bullet body
+// and Bullet then integrates (semi-implicit Euler) and resolves contacts.
+//
+// Added mass on Bullet. Fossen's acceleration nu_dot = (M_RB + M_A)^-1 (tau_thrust + tau_hydro)
+// is computed here and Bullet is given exactly the force that produces it:
+//   F_W = m_b R (nu_dot_1 + omega x v),   T_W = R I_b nu_dot_2
+// (the omega x v term turns the body-frame derivative into Bullet's world-frame one). m_b, I_b
+// (Model::bullet_mass/inertia) are what Bullet believes the body weighs: they only matter in
+// contacts, where the body feels m + X_udot and its rotational added inertia, not the full M_A.
+//
+// Leapfrog. Bullet's update v' = v + h a, x' = x + h v' is first order if v is read as the
+// velocity at the substep start. docksim reads Bullet's velocity as the mid-substep velocity
+// v_{k+1/2}; the pre-tick callback reconstructs v_k = v_{k-1/2} + (h/2) a_{k-1}, evaluates the
+// acceleration a_k there, and Bullet's same update becomes the second-order leapfrog scheme
+// x_{k+1} = x_k + h v_{k+1/2}. nu(State) reports v_k at the step boundary.
+#pragma once
+
+#include <memory>
+#include <span>
+
+#include "docksim/model.h"
+#include "docksim/state.h"
+
+namespace docksim {
+
+class PhysicsWorld;  // engine/src/physics: the only place that knows Bullet
+
+class Simulator {
+ public:
+  explicit Simulator(std::shared_ptr<const Model> model);
+  ~Simulator();
+  Simulator(const Simulator&) = delete;
+  Simulator& operator=(const Simulator&) = delete;
+
+  // A state at rest... or moving: pose eta0, body velocity nu0, rotors at rest, current at its
+  // initial value, current RNG seeded with seed. In planar mode roll, pitch, w, p, q are zeroed.
+  State initial_state(const Vec6& eta0, const Vec6& nu0, std::uint64_t seed) const;
+
+  // Advances s by one control step with the normalised commands (one per thruster, clipped
+  // to [-1, 1]; non-finite commands throw std::invalid_argument). A non-finite or runaway
+  // state sets s.status = kDiverged and s.warning and leaves s frozen.
+  void step(State& s, std::span<const double> commands);
+
+  const Model& model() const { return *model_; }
+
+ private:
+  std::shared_ptr<const Model> model_;
+  std::unique_ptr<PhysicsWorld> world_;
+};
+
+}  // namespace docksim

@@ -1,0 +1,52 @@
+// docksim — State: everything that changes during a run (MuJoCo's mjData).
+//
+// Which stage writes what (per physics substep, in order):
+//   thrusters  -> rpm, thrust
+//   current    -> current, current_W
+//   hydro      -> (force applied to Bullet; nothing stored but the acceleration)
+//   rigid body -> body (pose, leapfrog velocities, applied accelerations), status
+// and per control step: t, step, commands.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "docksim/current.h"
+#include "docksim/types.h"
+
+namespace docksim {
+
+enum class SimStatus { kOk, kDiverged };
+
+// The rigid body as the integrator holds it, world frame (NED), body origin.
+// Bullet's velocity is the MID-substep velocity of a leapfrog scheme (simulator.h).
+struct BodyState {
+  Vec3 p_W = Vec3::Zero();        // position of the body origin [m]
+  Quat q_WB = Quat::Identity();   // orientation, body to world
+  Vec3 v_half_W = Vec3::Zero();   // velocity at the middle of the last substep [m/s]
+  Vec3 w_half_W = Vec3::Zero();   // angular velocity at the middle of the last substep [rad/s]
+  Vec3 a_W = Vec3::Zero();        // linear acceleration applied in the last substep [m/s^2]
+  Vec3 alpha_W = Vec3::Zero();    // angular acceleration applied in the last substep [rad/s^2]
+};
+
+struct State {
+  double t = 0.0;                  // simulated time [s]
+  double physics_step = 0.0;       // substep h of the model that made this state [s]
+  std::int64_t step = 0;           // control steps taken
+  BodyState body;
+  std::vector<double> commands;    // normalised thruster commands held this step, [-1, 1]
+  std::vector<double> rpm;         // rotor speeds [rpm]
+  std::vector<double> thrust;      // thrusts [N]
+  Vec6 tau_thrust_B = Vec6::Zero(); // thruster wrench at the end of the last substep [N, N m]
+  CurrentState current;            // current process
+  Vec3 current_W = Vec3::Zero();   // current velocity now [m/s]
+  SimStatus status = SimStatus::kOk;
+  std::string warning;             // why status is not kOk
+};
+
+// Pose eta = [x y z phi theta psi] and body velocity nu = [u v w p q r] at time t.
+Vec6 eta(const State& s);
+Vec6 nu(const State& s);
+
+}  // namespace docksim

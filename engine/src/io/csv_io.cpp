@@ -1,0 +1,104 @@
+#include "docksim/csv_io.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "docksim/error.h"
+
+namespace docksim {
+
+namespace {
+
+std::vector<std::pair<std::string, int>> split_cells(const std::string& line) {
+  std::vector<std::pair<std::string, int>> cells;  // text, 1-based column
+  std::size_t start = 0;
+  while (true) {
+    std::size_t comma = line.find(',', start);
+    std::string cell = line.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    std::size_t a = cell.find_first_not_of(" \t\r"), b = cell.find_last_not_of(" \t\r");
+    int col = static_cast<int>(start) + 1;
+    if (a == std::string::npos) cell.clear();
+    else { cell = cell.substr(a, b - a + 1); col += static_cast<int>(a); }
+    cells.emplace_back(cell, col);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return cells;
+}
+
+}  // namespace
+
+CsvTable read_numeric_csv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw LoadError({path, 0, 0}, "", "cannot open file (missing or unreadable)");
+  CsvTable t;
+  t.file = path;
+  std::string line;
+  int line_no = 0;
+  while (std::getline(in, line)) {
+    ++line_no;
+    std::size_t first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos || line[first] == '#') continue;
+    auto cells = split_cells(line);
+    if (t.header.empty()) {
+      for (auto& [text, col] : cells) {
+        if (text.empty()) throw LoadError({path, line_no, col}, "header", "empty column name");
+        t.header.push_back(text);
+      }
+      continue;
+    }
+    if (cells.size() != t.header.size())
+      throw LoadError({path, line_no, 1}, "", fmt::format("wrong number of columns (got {}, expected {} as in the header)",
+                                                          cells.size(), t.header.size()));
+    std::vector<double> row;
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      const auto& [text, col] = cells[i];
+      double v = 0.0;
+      auto res = std::from_chars(text.data(), text.data() + text.size(), v);
+      if (text.empty() || res.ec != std::errc() || res.ptr != text.data() + text.size() || !std::isfinite(v))
+        throw LoadError({path, line_no, col}, t.header[i], fmt::format("expected a finite number (got '{}')", text));
+      row.push_back(v);
+    }
+    t.rows.push_back(std::move(row));
+    t.row_lines.push_back(line_no);
+  }
+  if (t.header.empty()) throw LoadError({path, 1, 1}, "", "file is empty (expected a header line)");
+  return t;
+}
+
+AtomicFile::AtomicFile(std::string path) : path_(std::move(path)), tmp_(path_ + ".tmp") {
+  out_.open(tmp_, std::ios::binary | std::ios::trunc);
+  if (!out_) throw std::runtime_error(fmt::format("cannot write {}", tmp_));
+}
+
+AtomicFile::~AtomicFile() {
+  if (!committed_) {
+    out_.close();
+    std::error_code ec;
+    std::filesystem::remove(tmp_, ec);
+  }
+}
+
+void AtomicFile::commit() {
+  out_.flush();
+  const bool ok = static_cast<bool>(out_);
+  out_.close();
+  if (!ok) throw std::runtime_error(fmt::format("writing {} failed", tmp_));
+  std::error_code ec;
+  std::filesystem::rename(tmp_, path_, ec);
+  if (ec) throw std::runtime_error(fmt::format("cannot rename {} to {}: {}", tmp_, path_, ec.message()));
+  committed_ = true;
+}
+
+std::string format_double(double v) {
+  char buf[64];
+  auto res = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, res.ptr);
+}
+
+}  // namespace docksim

@@ -1,0 +1,53 @@
+// docksim — the Bullet world (private; the only module that includes Bullet).
+// It holds one dynamic body, the vehicle, whose frame is the vehicle's body origin with the
+// SNAME axes, in a NED world with zero gravity. Each substep Bullet's pre-tick callback asks a
+// SubstepHandler for the force and torque to apply (forces are cleared first), then Bullet
+// integrates (semi-implicit Euler) and resolves contacts.
+#pragma once
+
+#include <memory>
+
+#include "docksim/model.h"
+#include "docksim/state.h"
+
+namespace docksim {
+
+// What the handler sees of the body at the start of a substep (Bullet's stored values).
+struct BodyKinematics {
+  Vec3 p_W;
+  Quat q_WB;
+  Vec3 v_W;   // Bullet's linear velocity (docksim: the mid-substep velocity)
+  Vec3 w_W;   // Bullet's angular velocity
+};
+
+struct BodyForces {
+  Vec3 force_W = Vec3::Zero();
+  Vec3 torque_W = Vec3::Zero();
+};
+
+class SubstepHandler {
+ public:
+  virtual ~SubstepHandler() = default;
+  virtual BodyForces forces(const BodyKinematics& body) = 0;
+};
+
+class PhysicsWorld {
+ public:
+  explicit PhysicsWorld(const Model& model);
+  ~PhysicsWorld();
+  PhysicsWorld(const PhysicsWorld&) = delete;
+  PhysicsWorld& operator=(const PhysicsWorld&) = delete;
+
+  // Writes pose and (mid-substep) velocities into the Bullet body.
+  void load(const BodyState& body);
+  // Reads pose and velocities back (accelerations are not touched).
+  void store(BodyState& body) const;
+  // One Bullet step of h seconds; calls handler.forces() from the pre-tick callback.
+  void substep(double h, SubstepHandler& handler);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace docksim

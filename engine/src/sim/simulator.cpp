@@ -1,0 +1,122 @@
+#include "docksim/simulator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "docksim/kinematics.h"
+#include "docksim/thrusters.h"
+#include "physics/physics_world.h"
+#include "sim/body_acceleration.h"
+
+namespace docksim {
+
+namespace {
+
+// The stages of one substep, run from Bullet's pre-tick callback (simulator.h).
+class SubstepStages final : public SubstepHandler {
+ public:
+  SubstepStages(const Model& m, State& s) : m_(m), s_(s) {}
+
+  BodyForces forces(const BodyKinematics& k) override {
+    const double h = m_.sim.physics_step;
+    // Velocity at the substep start from Bullet's mid-substep velocity (leapfrog).
+    const Vec3 v_W = k.v_W + 0.5 * h * s_.body.a_W;
+    const Vec3 w_W = k.w_W + 0.5 * h * s_.body.alpha_W;
+    // Thrusters at t+: zero-order rotors jump to the new command. If the wrench jumps, the
+    // kick straddling t gets half of the old and half of the new wrench.
+    const Vec6 tau_before = s_.tau_thrust_B;
+    const Vec6 tau_after = thruster_stage(m_.vehicle, m_.allocation, s_.commands, s_.rpm, s_.thrust, 0.0);
+    const Vec6 tau_thrust = 0.5 * (tau_before + tau_after);
+    // Current at t, hydrodynamics, acceleration.
+    const WorldAcceleration acc = world_acceleration(m_, k.q_WB, v_W, w_W, s_.current_W, tau_thrust);
+    s_.body.a_W = acc.a_W;
+    s_.body.alpha_W = acc.alpha_W;
+    // The force and torque that make Bullet's update produce exactly these accelerations.
+    const Mat3 R = k.q_WB.toRotationMatrix();
+    BodyForces f;
+    f.force_W = m_.bullet_mass * acc.a_W;
+    f.torque_W = R * (m_.bullet_inertia.asDiagonal() * (R.transpose() * acc.alpha_W));
+    return f;
+  }
+
+ private:
+  const Model& m_;
+  State& s_;
+};
+
+bool body_is_sane(const BodyState& b) {
+  const double kMaxSpeed = 1e3, kMaxRate = 1e3;  // far beyond any vehicle: the state diverged
+  return b.p_W.allFinite() && b.q_WB.coeffs().allFinite() && b.v_half_W.allFinite() && b.w_half_W.allFinite() &&
+         b.v_half_W.norm() < kMaxSpeed && b.w_half_W.norm() < kMaxRate;
+}
+
+}  // namespace
+
+Simulator::Simulator(std::shared_ptr<const Model> model)
+    : model_(std::move(model)), world_(std::make_unique<PhysicsWorld>(*model_)) {}
+
+Simulator::~Simulator() = default;
+
+State Simulator::initial_state(const Vec6& eta0, const Vec6& nu0, std::uint64_t seed) const {
+  const Model& m = *model_;
+  const bool planar = m.sim.mode == Mode::kPlanar;
+  State s;
+  s.physics_step = m.sim.physics_step;
+  const std::size_t n = m.vehicle.thrusters.size();
+  s.commands.assign(n, 0.0);
+  s.rpm.assign(n, 0.0);
+  s.thrust.assign(n, 0.0);
+  s.current = current_initial(m.current, seed);
+  s.current_W = current_velocity_W(m.current, s.current);
+  s.body.p_W = eta0.head<3>();
+  s.body.q_WB = planar ? quat_from_euler(0.0, 0.0, eta0(5)) : quat_from_euler(eta0(3), eta0(4), eta0(5));
+  Vec6 nu_start = nu0;
+  if (planar) nu_start(2) = nu_start(3) = nu_start(4) = 0.0;
+  const Mat3 R = s.body.q_WB.toRotationMatrix();
+  const Vec3 v_W = R * nu_start.head<3>(), w_W = R * nu_start.tail<3>();
+  const WorldAcceleration acc = world_acceleration(m, s.body.q_WB, v_W, w_W, s.current_W, Vec6::Zero());
+  s.body.a_W = acc.a_W;
+  s.body.alpha_W = acc.alpha_W;
+  s.body.v_half_W = v_W - 0.5 * m.sim.physics_step * acc.a_W;
+  s.body.w_half_W = w_W - 0.5 * m.sim.physics_step * acc.alpha_W;
+  return s;
+}
+
+void Simulator::step(State& s, std::span<const double> commands) {
+  const Model& m = *model_;
+  if (commands.size() != m.vehicle.thrusters.size())
+    throw std::invalid_argument(fmt::format("expected {} thruster commands (got {})", m.vehicle.thrusters.size(),
+                                            commands.size()));
+  for (std::size_t i = 0; i < commands.size(); ++i) {
+    if (!std::isfinite(commands[i]))
+      throw std::invalid_argument(fmt::format("thruster command {} ('{}') is not finite (got {})", i,
+                                              m.vehicle.thrusters[i].name, commands[i]));
+    s.commands[i] = std::clamp(commands[i], -1.0, 1.0);
+  }
+  if (s.status != SimStatus::kOk) return;
+
+  const BodyState before = s.body;
+  const double h = m.sim.physics_step;
+  world_->load(s.body);
+  SubstepStages stages(m, s);
+  for (int k = 0; k < m.substeps_per_control; ++k) {
+    world_->substep(h, stages);        // thrusters -> current -> hydrodynamics -> Bullet
+    world_->store(s.body);
+    s.tau_thrust_B = thruster_stage(m.vehicle, m.allocation, s.commands, s.rpm, s.thrust, h);
+    current_advance(m.current, s.current, h);
+    s.current_W = current_velocity_W(m.current, s.current);
+    if (!body_is_sane(s.body)) {
+      s.body = before;
+      s.status = SimStatus::kDiverged;
+      s.warning = fmt::format("physics diverged at t = {:.3f} s (non-finite or runaway velocity)", s.t + k * h);
+      return;
+    }
+  }
+  s.step += 1;
+  s.t = static_cast<double>(s.step) * m.sim.control_step;
+}
+
+}  // namespace docksim

@@ -1,0 +1,127 @@
+// docksim simulate — open-loop replay of thruster commands.
+#include <cstdio>
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "commands.h"
+#include "docksim/csv_io.h"
+#include "docksim/error.h"
+#include "docksim/simulator.h"
+#include "docksim/trajectory_io.h"
+
+namespace docksim::cli {
+
+namespace {
+
+struct SimulateOptions {
+  std::string input;
+  std::string actions;
+  std::string out;
+  std::string mode = "6dof";
+  double control_step = 0.5;
+  double physics_step = 0.01;
+  std::vector<double> current;  // vx, vy, vz
+  std::vector<double> start = {0, 0, 2, 0, 0, 0};
+  std::uint64_t seed = 0;
+};
+
+// Maps the CSV columns to thrusters by name. Thrusters without a column get command 0.
+std::vector<std::vector<double>> read_actions(const std::string& path, const VehicleDef& v) {
+  CsvTable t = read_numeric_csv(path);
+  std::vector<std::string> names;
+  for (const auto& th : v.thrusters) names.push_back(th.name);
+  std::vector<int> column_of(names.size(), -1);
+  for (std::size_t c = 0; c < t.header.size(); ++c) {
+    auto it = std::find(names.begin(), names.end(), t.header[c]);
+    if (it == names.end()) {
+      std::string hint = closest_match(t.header[c], names);
+      std::string list;
+      for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+      throw LoadError({path, 1, 0}, "header",
+                      fmt::format("unknown thruster column '{}'{} (expected thruster names of {}: {})", t.header[c],
+                                  hint.empty() ? "" : " (did you mean '" + hint + "'?)", v.name, list));
+    }
+    column_of[static_cast<std::size_t>(it - names.begin())] = static_cast<int>(c);
+  }
+  if (t.rows.empty()) throw LoadError({path, 2, 1}, "", "no action rows (expected one row per control step)");
+  std::vector<std::vector<double>> out;
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    std::vector<double> cmd(names.size(), 0.0);
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      if (column_of[i] < 0) continue;
+      double x = t.rows[r][static_cast<std::size_t>(column_of[i])];
+      if (x < -1.0 || x > 1.0)
+        throw LoadError({path, t.row_lines[r], 0}, names[i],
+                        fmt::format("command out of range (got {:g}, expected a value in [-1, 1])", x));
+      cmd[i] = x;
+    }
+    out.push_back(std::move(cmd));
+  }
+  return out;
+}
+
+int run_simulate(const SimulateOptions& o) {
+  std::vector<std::string> warnings;
+  VehicleDef vehicle = load_vehicle(o.input, &warnings);
+  for (const auto& w : warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  SimDef sim;
+  sim.mode = o.mode == "planar" ? Mode::kPlanar : Mode::kSixDof;
+  sim.control_step = o.control_step;
+  sim.physics_step = o.physics_step;
+  CurrentDef current;
+  if (!o.current.empty()) {
+    current.type = CurrentType::kConstant;
+    current.velocity_W = Vec3(o.current[0], o.current[1], o.current[2]);
+  }
+  auto actions = read_actions(o.actions, vehicle);
+  auto model = compile_model(vehicle, current, sim);
+  Simulator simulator(model);
+  Vec6 eta0, nu0 = Vec6::Zero();
+  for (int i = 0; i < 6; ++i) eta0(i) = o.start[static_cast<std::size_t>(i)];
+  State s = simulator.initial_state(eta0, nu0, o.seed);
+
+  AtomicFile file(o.out);
+  write_csv_header(file.out(), trajectory_columns(model->vehicle));
+  write_trajectory_values(file.out(), s);
+  file.out() << '\n';
+  for (const auto& cmd : actions) {
+    simulator.step(s, cmd);
+    if (s.status != SimStatus::kOk) break;
+    write_trajectory_values(file.out(), s);
+    file.out() << '\n';
+  }
+  file.commit();
+  if (s.status != SimStatus::kOk) std::fprintf(stderr, "warning: %s; trajectory ends there\n", s.warning.c_str());
+  const Vec6 e = eta(s);
+  std::printf("simulated %s, %s mode, %lld control steps of %g s (%d substeps of %g s)\n", model->vehicle.name.c_str(),
+              to_string(sim.mode), static_cast<long long>(s.step), sim.control_step, model->substeps_per_control,
+              sim.physics_step);
+  std::printf("final pose: x %.3f m, y %.3f m, z %.3f m, yaw %.1f deg\n", e(0), e(1), e(2), e(5) * 57.29577951308232);
+  std::printf("trajectory written to %s\n", std::filesystem::absolute(o.out).c_str());
+  return 0;
+}
+
+}  // namespace
+
+Action add_simulate(CLI::App& app) {
+  auto o = std::make_shared<SimulateOptions>();
+  app.add_option("vehicle", o->input, "Vehicle file (assets/vehicles/*.yaml)")->required();
+  app.add_option("--actions", o->actions,
+                 "CSV of normalised commands in [-1, 1]: a header of thruster names, one row per control step "
+                 "(missing thrusters get 0)")->required();
+  app.add_option("--out", o->out, "Trajectory CSV to write")->required();
+  app.add_option("--mode", o->mode, "planar (surge, sway, yaw) or 6dof")
+      ->check(CLI::IsMember({"planar", "6dof"}))->capture_default_str();
+  app.add_option("--control-step", o->control_step, "Command hold time [s]")->capture_default_str();
+  app.add_option("--physics-step", o->physics_step, "Physics substep [s]; must divide the control step")
+      ->capture_default_str();
+  app.add_option("--current", o->current, "Constant current vx,vy,vz in the world frame (NED) [m/s]")
+      ->delimiter(',')->expected(3);
+  app.add_option("--start", o->start, "Initial pose x,y,z,phi,theta,psi (NED, rad)")
+      ->delimiter(',')->expected(6)->capture_default_str();
+  app.add_option("--seed", o->seed, "Seed of the current process")->capture_default_str();
+  return [o] { return run_simulate(*o); };
+}
+
+}  // namespace docksim::cli

@@ -1,0 +1,15 @@
+// docksim CLI — one function per subcommand registers its options on the CLI11 app and
+// returns the action that runs it. Each action returns the process exit status.
+#pragma once
+
+#include <functional>
+
+#include <CLI/CLI.hpp>
+
+namespace docksim::cli {
+
+using Action = std::function<int()>;
+
+Action add_simulate(CLI::App& app);
+
+}  // namespace docksim::cli

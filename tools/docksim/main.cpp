@@ -1,0 +1,42 @@
+// docksim — command-line entry point. Exit status: 0 success, 1 runtime failure,
+// 2 bad input (command line, scenario, vehicle, actions or policy file).
+#include <cstdio>
+#include <exception>
+#include <map>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "commands.h"
+#include "docksim/error.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "docksim: underwater docking simulator and deep-RL benchmark.\n"
+      "Fossen hydrodynamics with exact added mass on Bullet (float64), planar and 6-DOF."};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "docksim 0.1.0");
+  std::map<CLI::App*, docksim::cli::Action> actions;
+  auto* simulate = app.add_subcommand("simulate", "Open-loop replay of thruster commands from a CSV file");
+  actions[simulate] = docksim::cli::add_simulate(*simulate);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  try {
+    for (auto& [sub, action] : actions)
+      if (sub->parsed()) return action();
+  } catch (const docksim::LoadError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 1;
+  }
+  return 1;
+}

@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# Installs every build, test and run dependency of docksim on Debian 12 with apt-get.
+# Non-interactive and idempotent: packages already present are left as they are.
+# Usage: sudo tools/install-deps.sh   (as root, sudo is not needed)
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config git
+  libbullet-dev libbullet-extras-dev   # Bullet 3.24; the float64 build comes with libbullet-dev
+  libeigen3-dev
+  libassimp-dev
+  libosmesa6-dev libgl-dev libglu1-mesa-dev
+  liboctomap-dev
+  libyaml-cpp-dev
+  libcli11-dev
+  libspdlog-dev libfmt-dev
+  nlohmann-json3-dev
+  libpng-dev zlib1g-dev
+  libgtest-dev libgmock-dev googletest
+  libbenchmark-dev
+  python3-numpy python3-matplotlib
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages already installed"
+  exit 0
+fi
+
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+echo "install-deps: installing ${missing[*]}"
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+echo "install-deps: done"
