@@ -17,8 +17,13 @@ add_library(docksim
   src/sim/body_acceleration.cpp
   src/sim/simulator.cpp
   src/physics/physics_world.cpp
+  src/mesh/mesh_loader.cpp
 )
 target_include_directories(docksim PUBLIC include PRIVATE src)
 target_link_libraries(docksim
   PUBLIC Eigen3::Eigen docksim_flags
-  PRIVATE PkgConfig::BULLET yaml-cpp fmt::fmt)
+  PRIVATE PkgConfig::BULLET assimp::assimp yaml-cpp fmt::fmt)
+
+# Modules with their own libraries (each wraps one third-party library).
+add_subdirectory(src/render)    # OSMesa off-screen renderer: docksim_render
+add_subdirectory(src/sensing)   # OctoMap occupancy maps and sonar: docksim_sensing

@@ -20,9 +20,11 @@
 //   4. multiply by meters_per_unit(units) * scale;
 //   5. p_W = position_W + R_WM p_M,  R_WM = Rz(yaw) Ry(pitch) Rx(roll)  (ZYX, as for vehicles).
 //
-// Vertices are welded by exact position (assimp joins identical vertices within a mesh, docksim
-// across meshes), triangles of zero area are dropped, lines and points are ignored. assimp
-// stores coordinates as float32: expect ~1e-7 relative rounding of the file's numbers.
+// Vertices are welded by position: assimp joins the vertices of one mesh closer than 1e-5 file
+// units (normals, texture coordinates and colours are discarded first, so they do not keep
+// vertices apart), docksim joins bit-identical positions across meshes. Triangles of zero area
+// are dropped (and counted), lines and points ignored. assimp stores coordinates as float32 and
+// its text parsers are not correctly rounded: expect ~1e-7 relative error on the file's numbers.
 #pragma once
 
 #include <cstddef>

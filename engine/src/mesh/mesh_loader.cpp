@@ -160,6 +160,7 @@ TriangleMesh load_mesh(const MeshDef& def) {
   // welds by position alone (STL carries a normal per facet, which would keep every facet apart).
   Assimp::Importer importer;
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_NO_SKELETON_MESHES, true);  // no fake bone meshes
   importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS,
                               aiComponent_NORMALS | aiComponent_TANGENTS_AND_BITANGENTS |
                                   aiComponent_COLORS | aiComponent_TEXCOORDS |
@@ -167,13 +168,23 @@ TriangleMesh load_mesh(const MeshDef& def) {
                                   aiComponent_TEXTURES | aiComponent_LIGHTS | aiComponent_CAMERAS);
   const unsigned flags = aiProcess_RemoveComponent | aiProcess_Triangulate |
                          aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices;
-  const aiScene* scene = importer.ReadFile(def.path, flags);
+  const aiScene* scene = importer.ReadFile(def.path, 0);
   if (scene == nullptr) {
     throw fail("cannot import " + file + ": " + importer.GetErrorString() +
                " (expected OBJ, STL, PLY, DAE, glTF/GLB or another format assimp reads)");
   }
-  if (scene->mNumMeshes == 0 || scene->mMeshes == nullptr) {
+  if (scene->mNumMeshes == 0) {
     throw fail(file + " contains no meshes (got an empty scene, expected triangles)");
+  }
+  std::size_t faces_in_file = 0;
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) faces_in_file += scene->mMeshes[m]->mNumFaces;
+  if (faces_in_file == 0) {
+    throw fail(file + " contains no faces (got " + std::to_string(scene->mNumMeshes) +
+               " mesh(es) with vertices only, expected triangles)");
+  }
+  scene = importer.ApplyPostProcessing(flags);
+  if (scene == nullptr) {
+    throw fail("cannot process " + file + ": " + importer.GetErrorString());
   }
 
   // ---- merge all meshes, file frame -> world frame, weld by exact position --------------------
@@ -205,7 +216,7 @@ TriangleMesh load_mesh(const MeshDef& def) {
           if (!p_F.allFinite() || !p_W.allFinite()) {
             throw fail(file + " has a non-finite vertex (got vertex " + std::to_string(i) +
                        " of mesh " + std::to_string(m) + " = " + format_vec(p_F) +
-                       (p_F.allFinite() ? ", " + format_vec(p_W) + " after scale and pose" : "") +
+                       (p_F.allFinite() ? " in the file, " + format_vec(p_W) + " after scale and pose" : "") +
                        ", expected finite coordinates)");
           }
           const auto [it, inserted] = index_of.try_emplace(exact_key(p_W), int(out.vertices.size()));

@@ -1,5 +1,6 @@
 // Reads assets/vehicles/*.yaml into a VehicleDef. The format is documented in
 // assets/vehicles/README.md.
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/Eigenvalues>
@@ -109,30 +110,46 @@ void check_damping_signs(const YamlNode& n, const Mat6& D) {
   }
 }
 
-// With the signed forward-speed term, D_ii(u) = D_l,ii + u D_u,ii (+ D_q,ii |nu_i|) can turn
-// negative when reversing. Warn if that happens within 1.5x the top surge speed.
+// With the signed forward-speed term (UUV Simulator), D_ii(u) = D_l,ii + u D_u,ii can turn
+// negative when reversing, and the surge damping force can stay below full reverse thrust at
+// every speed, so the vehicle accelerates backwards without bound. Both are warned about.
 void warn_signed_damping(const VehicleDef& v, std::vector<std::string>* warnings) {
   if (!warnings || v.damping.forward_speed_term != ForwardSpeedTerm::kSigned) return;
-  double max_thrust = 0.0;
-  for (const auto& t : v.thrusters) max_thrust += t.max_thrust * std::max(0.0, t.direction_B.x());
-  double u_top = std::isfinite(steady_surge_speed(v, max_thrust)) ? steady_surge_speed(v, max_thrust) : 3.0;
-  const double range = 1.5 * std::max(u_top, 0.5);
+  double thrust_x = 0.0;  // full surge thrust, forward or reverse [N]
+  for (const auto& t : v.thrusters)
+    thrust_x += std::min(t.max_thrust, t.thrust_coefficient * t.max_rpm * t.max_rpm) * std::fabs(t.direction_B.x());
+  const double u_fwd = steady_surge_speed(v, thrust_x);
+  const double u_top = std::isfinite(u_fwd) ? std::max(u_fwd, 0.5) : 3.0;
+  const char* hint = "; set `forward_speed_term: absolute` to damp reverse motion like forward motion";
   static const char* kDof[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+  std::string negative;  // DOFs whose damping turns negative, with the speed where it does
   for (int i = 0; i < 6; ++i) {
     for (int k = 0; k <= 300; ++k) {
-      const double u = -range + 2.0 * range * k / 300.0;
-      double d = v.damping.linear(i, i) + u * v.damping.forward_speed(i, i);
-      if (i == 0) d += v.damping.quadratic(0, 0) * std::fabs(u);
+      const double u = -1.5 * u_top * k / 300.0;
+      const double d = v.damping.linear(i, i) + u * v.damping.forward_speed(i, i) +
+                       (i == 0 ? v.damping.quadratic(0, 0) * std::fabs(u) : 0.0);
       if (d < 0.0) {
-        warnings->push_back(fmt::format(
-            "{}: forward_speed_term is 'signed' (UUV Simulator semantics) and the {} damping turns "
-            "negative at surge speed u = {:.2f} m/s (within 1.5x the top speed {:.2f} m/s); the vehicle "
-            "can run away in reverse. Set `forward_speed_term: absolute` to damp reverse like forward.",
-            v.source_file, kDof[i], u, u_top));
+        negative += fmt::format("{}{} (below u = {:.2f} m/s)", negative.empty() ? "" : ", ", kDof[i], u);
         break;
       }
     }
   }
+  if (!negative.empty())
+    warnings->push_back(fmt::format("{}: with forward_speed_term 'signed' (UUV Simulator semantics) the damping "
+                                    "turns negative within 1.5x the top speed {:.2f} m/s in: {}{}",
+                                    v.source_file, u_top, negative, hint));
+  double max_resist = 0.0, at_u = 0.0;  // largest surge damping force while reversing [N]
+  for (int k = 1; k <= 2000; ++k) {
+    const double u = -10.0 * u_top * k / 2000.0;
+    const double f = -(v.damping.linear(0, 0) + u * v.damping.forward_speed(0, 0) +
+                       v.damping.quadratic(0, 0) * std::fabs(u)) * u;
+    if (f > max_resist) { max_resist = f; at_u = u; }
+  }
+  if (thrust_x > 0.0 && max_resist < thrust_x)
+    warnings->push_back(fmt::format("{}: with forward_speed_term 'signed' the surge damping never balances full "
+                                    "reverse thrust ({:.2f} N; the largest reverse damping force is {:.2f} N at "
+                                    "u = {:.2f} m/s): the vehicle runs away in reverse{}",
+                                    v.source_file, thrust_x, max_resist, at_u, hint));
 }
 
 }  // namespace

@@ -1,0 +1,2 @@
+# Learning and control.
+add_subdirectory(nn)            # Eigen neural-network core: docksim_nn

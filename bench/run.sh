@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Runs docksim's benchmarks from a release build and commits-ready CSV results:
+#   bench/run.sh [BUILD_DIR]     (default build/)
+# Writes bench/results/<machine>/<program>.csv and machine.txt, and prints the ratios of each
+# benchmark against the baseline of its program (bench/ratios.py).
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+build=${1:-$root/build}
+cpu=$(grep -m1 'model name' /proc/cpuinfo | sed 's/.*: //; s/(R)//g; s/(TM)//g; s/ CPU//; s/@.*//; s/ *$//' | tr ' ' '-' | tr -s '-')
+machine="$(nproc)core-${cpu:-unknown}"
+out="$root/bench/results/$machine"
+mkdir -p "$out"
+{
+  echo "machine: $machine"
+  echo "cpu: $(grep -m1 'model name' /proc/cpuinfo | sed 's/.*: //')"
+  echo "cores: $(nproc)"
+  echo "memory: $(free -g | awk '/Mem:/ {print $2}') GiB"
+  echo "compiler: $(c++ --version | head -1)"
+  echo "flags: -O3 -march=native (release preset)"
+  echo "date: $(date -u +%Y-%m-%d)"
+} > "$out/machine.txt"
+for prog in "$build"/bench/docksim_bench_*; do
+  name=$(basename "$prog")
+  "$prog" --benchmark_out="$out/${name#docksim_bench_}.csv" --benchmark_out_format=csv \
+          --benchmark_repetitions=3 --benchmark_report_aggregates_only=true > /dev/null
+  /usr/bin/python3 "$root/bench/ratios.py" "$out/${name#docksim_bench_}.csv"
+done
+echo "results in $out"

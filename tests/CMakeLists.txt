@@ -1,0 +1,38 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Independent reference integrator (shares only the vehicle data with the Bullet path).
+add_library(docksim_reference STATIC
+  support/reference_fossen.cpp
+)
+target_include_directories(docksim_reference PUBLIC support)
+target_link_libraries(docksim_reference PUBLIC docksim)
+
+add_executable(docksim_tests
+  test_vehicle.cpp
+  test_hydrodynamics.cpp
+  test_thrusters.cpp
+  test_current.cpp
+  test_simulator_analytic.cpp
+  test_reference_agreement.cpp
+  test_determinism.cpp
+)
+target_compile_definitions(docksim_tests PRIVATE
+  DOCKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(docksim_tests PRIVATE docksim docksim_reference GTest::gtest_main)
+gtest_discover_tests(docksim_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+
+# CLI tests: the docksim binary run as a user runs it.
+add_test(NAME cli_tests
+  COMMAND ${CMAKE_COMMAND} -E env DOCKSIM=$<TARGET_FILE:docksim_cli>
+          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_tests PROPERTIES LABELS cli)
+
+# Golden hashes hold for the -O3 -march=native release flavour only (see test_determinism.cpp).
+if(DOCKSIM_NATIVE AND CMAKE_BUILD_TYPE STREQUAL "Release")
+  target_compile_definitions(docksim_tests PRIVATE DOCKSIM_GOLDEN_FLAVOUR=1)
+endif()
+add_subdirectory(mesh)
+add_subdirectory(render)
+add_subdirectory(sensing)
+add_subdirectory(agents)

@@ -1,0 +1,78 @@
+#!/usr/bin/env bash
+# CLI tests: run the docksim binary as a user does and check outputs and error messages.
+# Usage: DOCKSIM=path/to/docksim test_cli.sh REPO_ROOT
+set -u
+root=$1
+bin=${DOCKSIM:?set DOCKSIM to the docksim binary}
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+pass=0
+fail=0
+check() {  # check NAME CONDITION-EXIT-CODE
+  if [ "$2" = 0 ]; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: $1"; fi
+}
+# expect_error NAME EXPECTED_TEXT CMD...: exit status 2 and the text on stderr, nothing written
+expect_error() {
+  local name=$1 text=$2; shift 2
+  "$@" > "$tmp/out.txt" 2> "$tmp/err.txt"
+  local rc=$?
+  if [ $rc -ne 2 ]; then echo "FAIL: $name: exit status $rc, expected 2"; cat "$tmp/err.txt"; fail=$((fail + 1)); return; fi
+  if ! grep -qF -- "$text" "$tmp/err.txt"; then
+    echo "FAIL: $name: stderr lacks '$text':"; cat "$tmp/err.txt"; fail=$((fail + 1)); return
+  fi
+  pass=$((pass + 1))
+}
+
+veh="$root/assets/vehicles/deepleng.yaml"
+demo="$root/assets/actions/demo-maneuver.csv"
+
+# --- simulate: the shipped demo, planar and 6dof, outputs as documented
+"$bin" simulate "$veh" --actions "$demo" --out "$tmp/traj.csv" --mode planar > "$tmp/log.txt"
+check "simulate planar runs" $?
+head -1 "$tmp/traj.csv" | grep -qx 't,x,y,z,phi,theta,psi,u,v,w,p,q,r,rpm_surge,rpm_lat_rear,rpm_lat_front,rpm_vert_rear,rpm_vert_front'
+check "trajectory header" $?
+rows=$(($(wc -l < "$tmp/traj.csv") - 1)); actions=$(grep -vc -e '^surge' -e '^#' "$demo")
+[ "$rows" -eq $((actions + 1)) ]
+check "one row per control step plus the initial state ($rows rows, $actions actions)" $?
+grep -q "trajectory written to" "$tmp/log.txt"
+check "simulate prints where its output is" $?
+"$bin" simulate "$veh" --actions "$demo" --out "$tmp/traj2.csv" --mode planar > /dev/null
+cmp -s "$tmp/traj.csv" "$tmp/traj2.csv"
+check "same inputs give a byte-identical trajectory" $?
+"$bin" simulate "$veh" --actions "$demo" --out "$tmp/traj6.csv" --mode 6dof --current 0.2,0.1,0 --physics-step 0.005 > /dev/null
+check "simulate 6dof with current and finer step" $?
+awk -F, 'NR==2 {exit !($4 == 2)}' "$tmp/traj.csv"
+check "default start depth is 2 m" $?
+"$bin" simulate --help | grep -q -- "--control-step"
+check "simulate --help lists its options" $?
+
+# --- bad input: one clear message, exit status 2, nothing written
+printf 'surge,lat_rer\n0.5,0\n' > "$tmp/bad_name.csv"
+expect_error "unknown thruster column" "unknown thruster column 'lat_rer' (did you mean 'lat_rear'?)" \
+  "$bin" simulate "$veh" --actions "$tmp/bad_name.csv" --out "$tmp/never.csv"
+printf 'surge\n0.5\n1.5\n' > "$tmp/range.csv"
+expect_error "command out of range" "range.csv:3: surge: command out of range (got 1.5, expected a value in [-1, 1])" \
+  "$bin" simulate "$veh" --actions "$tmp/range.csv" --out "$tmp/never.csv"
+printf 'surge\n0.5\nabc\n' > "$tmp/nan.csv"
+expect_error "non-numeric command" "nan.csv:3:1: surge: expected a finite number (got 'abc')" \
+  "$bin" simulate "$veh" --actions "$tmp/nan.csv" --out "$tmp/never.csv"
+printf 'surge,lat_rear\n0.5\n' > "$tmp/cols.csv"
+expect_error "wrong column count" "cols.csv:2:1: wrong number of columns (got 1, expected 2 as in the header)" \
+  "$bin" simulate "$veh" --actions "$tmp/cols.csv" --out "$tmp/never.csv"
+expect_error "missing actions file" "no_such.csv: cannot open file" \
+  "$bin" simulate "$veh" --actions "$tmp/no_such.csv" --out "$tmp/never.csv"
+expect_error "missing vehicle file" "nope.yaml: cannot open file" \
+  "$bin" simulate "$tmp/nope.yaml" --actions "$demo" --out "$tmp/never.csv"
+sed 's/^mass: 74.0/mass: -74/' "$veh" > "$tmp/badveh.yaml"
+mass_line=$(grep -n '^mass:' "$veh" | cut -d: -f1)
+expect_error "bad vehicle value" "badveh.yaml:$mass_line:7: mass: out of range (got -74, expected a value in (0, inf])" \
+  "$bin" simulate "$tmp/badveh.yaml" --actions "$demo" --out "$tmp/never.csv"
+expect_error "physics step does not divide control step" "not an integer multiple" \
+  "$bin" simulate "$veh" --actions "$demo" --out "$tmp/never.csv" --physics-step 0.03
+expect_error "bad mode" "--mode" \
+  "$bin" simulate "$veh" --actions "$demo" --out "$tmp/never.csv" --mode 4dof
+[ ! -e "$tmp/never.csv" ] && [ -z "$(ls "$tmp" | grep -F never.csv.tmp)" ]
+check "failed runs leave no output behind" $?
+
+echo "cli: $pass passed, $fail failed"
+[ "$fail" -eq 0 ]
