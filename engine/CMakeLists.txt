@@ -18,6 +18,12 @@ add_library(docksim
   src/sim/simulator.cpp
   src/physics/physics_world.cpp
   src/mesh/mesh_loader.cpp
+  src/station/station.cpp
+  src/scenario/scenario_yaml.cpp
+  src/scenario/scenario_checks.cpp
+  src/task/reward.cpp
+  src/task/spawn.cpp
+  src/task/env.cpp
 )
 target_include_directories(docksim PUBLIC include PRIVATE src)
 target_link_libraries(docksim

@@ -16,11 +16,24 @@ add_executable(docksim_tests
   test_simulator_analytic.cpp
   test_reference_agreement.cpp
   test_determinism.cpp
+  test_scenario.cpp
+  test_station_contacts.cpp
+  test_reward.cpp
+  test_env.cpp
 )
 target_compile_definitions(docksim_tests PRIVATE
-  DOCKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(docksim_tests PRIVATE docksim docksim_reference GTest::gtest_main)
+  DOCKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DOCKSIM_CLI="$<TARGET_FILE:docksim_cli>")
+target_link_libraries(docksim_tests PRIVATE docksim docksim_reference docksim_control nlohmann_json::nlohmann_json
+  GTest::gtest_main)
+add_dependencies(docksim_tests docksim_cli)
 gtest_discover_tests(docksim_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+
+# Closed-loop runs of hundreds of episodes (about a minute in a release build): label "slow",
+# not run under the sanitizers.
+add_executable(docksim_slow_tests test_baseline.cpp)
+target_compile_definitions(docksim_slow_tests PRIVATE DOCKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(docksim_slow_tests PRIVATE docksim docksim_control GTest::gtest_main)
+gtest_discover_tests(docksim_slow_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS slow TIMEOUT 600)
 
 # CLI tests: the docksim binary run as a user runs it.
 add_test(NAME cli_tests

@@ -10,11 +10,13 @@
 // (6 DOF also: the full attitude difference angle <= 0.5 deg).
 //
 // Part 1 checks the reference on its own against exact answers (steady surge speed, energy
-// and momentum conservation in free tumbling, drifting with the current, first-order rotor,
-// Fossen's closed-form restoring vector). Part 2 is the agreement suite, one named test per
-// maneuver x mode x current.
+// and momentum conservation in free tumbling, drifting with the current, rotor dynamics,
+// Fossen's closed-form restoring vector, step convergence) and the shipped vehicle file against
+// facts.md. Part 2 is the agreement suite, one named test per maneuver x mode x current; each
+// prints its maximum errors ("[agreement] ...") and records them as test properties.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -354,7 +356,7 @@ constexpr double kControlStep = 0.5;    // [s]
 constexpr double kPhysicsStep = 0.01;   // [s]
 constexpr double kPositionTol = 0.01;   // [m]
 constexpr double kHeadingTol = 0.5 * kDeg;  // [rad]
-constexpr int kSteps = 120;             // kDuration / kControlStep
+constexpr int kSteps = static_cast<int>(kDuration / kControlStep);  // 120 control steps
 
 using CommandFn = std::function<std::vector<double>(int step)>;
 

@@ -1,1 +1,12 @@
-# (placeholder: this module is being written)
+# Renderer tests: parse the PNGs back and check content. Sample images of a docking scene are
+# written to ${CMAKE_CURRENT_BINARY_DIR}/samples for a human to look at.
+add_executable(docksim_render_tests
+  render_test_scenes.cpp
+  test_render_camera.cpp
+  test_render_image.cpp
+  test_render_samples.cpp
+)
+target_compile_definitions(docksim_render_tests PRIVATE
+  DOCKSIM_RENDER_SAMPLE_DIR="${CMAKE_CURRENT_BINARY_DIR}/samples")
+target_link_libraries(docksim_render_tests PRIVATE docksim_render GTest::gtest_main)
+gtest_discover_tests(docksim_render_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)

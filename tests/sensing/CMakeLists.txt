@@ -1,1 +1,12 @@
-# (placeholder: this module is being written)
+# Occupancy maps and sonar (docksim_sensing): analytic ranges, voxel counts, .bt files, errors.
+add_executable(docksim_sensing_tests
+  test_voxelisation.cpp
+  test_ray_casting.cpp
+  test_sonar.cpp
+  test_sensing_errors.cpp
+)
+# The voxeliser's internal triangle-box test is checked directly.
+target_include_directories(docksim_sensing_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/src/sensing)
+target_compile_definitions(docksim_sensing_tests PRIVATE DOCKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(docksim_sensing_tests PRIVATE docksim_sensing GTest::gtest_main)
+gtest_discover_tests(docksim_sensing_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)

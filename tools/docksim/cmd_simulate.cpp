@@ -6,6 +6,9 @@
 
 #include "commands.h"
 #include "docksim/csv_io.h"
+#include "docksim/env.h"
+#include "docksim/kinematics.h"
+#include "docksim/scenario.h"
 #include "docksim/error.h"
 #include "docksim/simulator.h"
 #include "docksim/trajectory_io.h"
@@ -24,6 +27,8 @@ struct SimulateOptions {
   std::vector<double> current;  // vx, vy, vz
   std::vector<double> start = {0, 0, 2, 0, 0, 0};
   std::uint64_t seed = 0;
+  bool mode_given = false, control_step_given = false, physics_step_given = false, start_given = false,
+       seed_given = false;
 };
 
 // Maps the CSV columns to thrusters by name. Thrusters without a column get command 0.
@@ -62,23 +67,37 @@ std::vector<std::vector<double>> read_actions(const std::string& path, const Veh
 }
 
 int run_simulate(const SimulateOptions& o) {
+  // A vehicle file alone, or a scenario (its vehicle, station, water, current and first spawn).
   std::vector<std::string> warnings;
-  VehicleDef vehicle = load_vehicle(o.input, &warnings);
+  std::optional<ScenarioDef> scenario;
+  if (is_scenario_file(o.input)) {
+    scenario = load_scenario(o.input);
+    warnings = scenario->warnings;
+  }
+  VehicleDef vehicle = scenario ? scenario->vehicle : load_vehicle(o.input, &warnings);
   for (const auto& w : warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
-  SimDef sim;
-  sim.mode = o.mode == "planar" ? Mode::kPlanar : Mode::kSixDof;
-  sim.control_step = o.control_step;
-  sim.physics_step = o.physics_step;
-  CurrentDef current;
+  SimDef sim = scenario ? scenario->sim : SimDef{};
+  if (!scenario || o.mode_given) sim.mode = o.mode == "planar" ? Mode::kPlanar : Mode::kSixDof;
+  if (!scenario || o.control_step_given) sim.control_step = o.control_step;
+  if (!scenario || o.physics_step_given) sim.physics_step = o.physics_step;
+  CurrentDef current = scenario ? scenario->current : CurrentDef{};
   if (!o.current.empty()) {
     current.type = CurrentType::kConstant;
     current.velocity_W = Vec3(o.current[0], o.current[1], o.current[2]);
   }
   auto actions = read_actions(o.actions, vehicle);
-  auto model = compile_model(vehicle, current, sim);
+  std::vector<TriangleMesh> meshes;
+  if (scenario && scenario->station_mesh_W && scenario->station.collisions) meshes.push_back(*scenario->station_mesh_W);
+  auto model = compile_model(vehicle, current, sim, scenario ? scenario->station : StationDef{}, std::move(meshes));
   Simulator simulator(model);
   Vec6 eta0, nu0 = Vec6::Zero();
   for (int i = 0; i < 6; ++i) eta0(i) = o.start[static_cast<std::size_t>(i)];
+  if (scenario && !o.start_given) {  // the scenario's first spawn (what `docksim run` starts from)
+    Rng rng(derive_seed(o.seed_given ? o.seed : scenario->seed, 2));
+    const Spawn sp = draw_spawn(scenario->task.spawn, scenario->station.docking.goal_S, sim.mode, rng);
+    const StationFrame f = station_frame(scenario->station);
+    eta0 << f.to_world(sp.p_S), euler_from_quat(Quat(f.R_WS * quat_from_euler(0, 0, sp.yaw_S).toRotationMatrix()));
+  }
   State s = simulator.initial_state(eta0, nu0, o.seed);
 
   AtomicFile file(o.out);
@@ -106,7 +125,9 @@ int run_simulate(const SimulateOptions& o) {
 
 Action add_simulate(CLI::App& app) {
   auto o = std::make_shared<SimulateOptions>();
-  app.add_option("vehicle", o->input, "Vehicle file (assets/vehicles/*.yaml)")->required();
+  app.add_option("vehicle_or_scenario", o->input,
+                 "Vehicle file (assets/vehicles/*.yaml) or scenario (scenarios/*.yaml: its vehicle, station, "
+                 "current and time steps; options given explicitly override it)")->required();
   app.add_option("--actions", o->actions,
                  "CSV of normalised commands in [-1, 1]: a header of thruster names, one row per control step "
                  "(missing thrusters get 0)")->required();
@@ -118,10 +139,17 @@ Action add_simulate(CLI::App& app) {
       ->capture_default_str();
   app.add_option("--current", o->current, "Constant current vx,vy,vz in the world frame (NED) [m/s]")
       ->delimiter(',')->expected(3);
-  app.add_option("--start", o->start, "Initial pose x,y,z,phi,theta,psi (NED, rad)")
+  app.add_option("--start", o->start, "Initial pose x,y,z,phi,theta,psi (NED, rad); a scenario defaults to its first spawn")
       ->delimiter(',')->expected(6)->capture_default_str();
-  app.add_option("--seed", o->seed, "Seed of the current process")->capture_default_str();
-  return [o] { return run_simulate(*o); };
+  app.add_option("--seed", o->seed, "Seed of the current process (and of a scenario's spawn)")->capture_default_str();
+  return [o, &app] {
+    o->mode_given = app.count("--mode") > 0;
+    o->control_step_given = app.count("--control-step") > 0;
+    o->physics_step_given = app.count("--physics-step") > 0;
+    o->start_given = app.count("--start") > 0;
+    o->seed_given = app.count("--seed") > 0;
+    return run_simulate(*o);
+  };
 }
 
 }  // namespace docksim::cli

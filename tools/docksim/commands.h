@@ -11,5 +11,7 @@ namespace docksim::cli {
 using Action = std::function<int()>;
 
 Action add_simulate(CLI::App& app);
+Action add_run(CLI::App& app);
+Action add_validate(CLI::App& app);
 
 }  // namespace docksim::cli

@@ -19,6 +19,10 @@ int main(int argc, char** argv) {
   std::map<CLI::App*, docksim::cli::Action> actions;
   auto* simulate = app.add_subcommand("simulate", "Open-loop replay of thruster commands from a CSV file");
   actions[simulate] = docksim::cli::add_simulate(*simulate);
+  auto* run = app.add_subcommand("run", "Run episodes of a controller on a scenario (default: the paper's task)");
+  actions[run] = docksim::cli::add_run(*run);
+  auto* validate = app.add_subcommand("validate", "Check a scenario file and summarise it");
+  actions[validate] = docksim::cli::add_validate(*validate);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -5,6 +5,8 @@
 
 #include "docksim/current.h"
 #include "docksim/hydrodynamics.h"
+#include "docksim/mesh.h"
+#include "docksim/station.h"
 #include "docksim/types.h"
 #include "docksim/vehicle.h"
 
@@ -23,6 +25,8 @@ struct Model {
   VehicleDef vehicle;
   CurrentDef current;
   SimDef sim;
+  StationDef station;                      // station pose and docking geometry
+  std::vector<TriangleMesh> static_meshes; // world-frame collision geometry (the station)
   // Derived, filled by compile_model:
   HydroModel hydro;
   Eigen::Matrix<double, 6, Eigen::Dynamic> allocation;  // thrust_allocation(vehicle)
@@ -32,6 +36,7 @@ struct Model {
 };
 
 // Checks the definitions (throws std::invalid_argument naming the field) and derives the rest.
-std::shared_ptr<const Model> compile_model(VehicleDef vehicle, CurrentDef current, SimDef sim);
+std::shared_ptr<const Model> compile_model(VehicleDef vehicle, CurrentDef current, SimDef sim,
+                                           StationDef station = {}, std::vector<TriangleMesh> static_meshes = {});
 
 }  // namespace docksim

@@ -19,6 +19,14 @@ namespace docksim {
 
 enum class SimStatus { kOk, kDiverged };
 
+// The vehicle started touching the station (a new contact after none in the previous substep).
+struct ContactEvent {
+  double t = 0.0;                   // time of the first touching substep's end [s]
+  Vec3 point_W = Vec3::Zero();      // contact point on the station [m]
+  Vec3 normal_W = Vec3::Zero();     // unit normal from the station towards the vehicle
+  double impulse = 0.0;             // normal impulse in that substep [N s]
+};
+
 // The rigid body as the integrator holds it, world frame (NED), body origin.
 // Bullet's velocity is the MID-substep velocity of a leapfrog scheme (simulator.h).
 struct BodyState {
@@ -41,6 +49,10 @@ struct State {
   Vec6 tau_thrust_B = Vec6::Zero(); // thruster wrench at the end of the last substep [N, N m]
   CurrentState current;            // current process
   Vec3 current_W = Vec3::Zero();   // current velocity now [m/s]
+  bool touching = false;           // in contact at the end of the last substep
+  std::vector<ContactEvent> contact_events;  // contacts that began during the last control step
+  double contact_impulse = 0.0;    // sum of normal impulses over the last control step [N s]
+  double energy = 0.0;             // sum over substeps and thrusters of |thrust| * h since the start [N s]
   SimStatus status = SimStatus::kOk;
   std::string warning;             // why status is not kOk
 };

@@ -1,5 +1,11 @@
 #include "physics/physics_world.h"
 
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <vector>
+
 #include <btBulletDynamicsCommon.h>
 
 static_assert(sizeof(btScalar) == 8, "docksim links Bullet's float64 build (pkg-config bullet-float64)");
@@ -22,6 +28,10 @@ struct PhysicsWorld::Impl {
   btCapsuleShapeX hull_capsule;
   btCompoundShape hull_shape;
   std::unique_ptr<btRigidBody> body;
+  // Static collision geometry (the station), one triangle-mesh body per Model::static_meshes.
+  std::vector<std::unique_ptr<btTriangleMesh>> tri_meshes;
+  std::vector<std::unique_ptr<btBvhTriangleMeshShape>> tri_shapes;
+  std::vector<std::unique_ptr<btRigidBody>> statics;
   SubstepHandler* handler = nullptr;
 
   explicit Impl(const Model& m)
@@ -29,6 +39,11 @@ struct PhysicsWorld::Impl {
                      std::max(0.0, m.vehicle.hull.length - m.vehicle.hull.diameter)),
         hull_shape(/*enableDynamicAabbTree=*/false) {
     world.setGravity(btVector3(0, 0, 0));  // weight and buoyancy are in g(eta)
+    btContactSolverInfo& solver_info = world.getSolverInfo();
+    solver_info.m_numIterations = 30;      // wedged in a funnel the default 10 leaves cm-deep overlaps
+    solver_info.m_splitImpulse = 1;
+    solver_info.m_splitImpulsePenetrationThreshold = -0.002;
+    solver_info.m_erp2 = 0.8;
     btTransform hull_in_body;
     hull_in_body.setIdentity();
     hull_in_body.setOrigin(to_bt(m.vehicle.hull.center_B));
@@ -48,11 +63,53 @@ struct PhysicsWorld::Impl {
       body->setLinearFactor(btVector3(1, 1, 0));
       body->setAngularFactor(btVector3(0, 0, 1));
     }
+    // Fast vehicles must not tunnel through thin walls: swept-sphere CCD beyond 1/4 radius.
+    body->setCcdMotionThreshold(0.25 * m.vehicle.hull.diameter * 0.5);
+    body->setCcdSweptSphereRadius(0.4 * m.vehicle.hull.diameter);
     world.addRigidBody(body.get());
+    for (const TriangleMesh& mesh : m.static_meshes) add_static_mesh(mesh);
     world.setInternalTickCallback(&Impl::pre_tick, this, /*isPreTick=*/true);
   }
 
-  ~Impl() { world.removeRigidBody(body.get()); }
+  ~Impl() {
+    for (auto& st : statics) world.removeRigidBody(st.get());
+    world.removeRigidBody(body.get());
+  }
+
+  // Bullet keeps at most 4 contact points per pair of bodies. A vehicle inside a tube touches
+  // the wall along its whole length, so one body for the whole station would let most of the
+  // hull sink into the wall: the mesh is split into cells of kCell metres, one static body each.
+  static constexpr double kCell = 0.3;  // [m]
+
+  void add_static_mesh(const TriangleMesh& mesh) {
+    std::map<std::array<long, 3>, std::vector<std::size_t>> cells;
+    for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+      const auto& t = mesh.triangles[i];
+      const Vec3 c = (mesh.vertices[static_cast<std::size_t>(t.x())] + mesh.vertices[static_cast<std::size_t>(t.y())] +
+                      mesh.vertices[static_cast<std::size_t>(t.z())]) / 3.0;
+      cells[{std::lround(std::floor(c.x() / kCell)), std::lround(std::floor(c.y() / kCell)),
+             std::lround(std::floor(c.z() / kCell))}].push_back(i);
+    }
+    for (const auto& [key, tris] : cells) {
+      auto tm = std::make_unique<btTriangleMesh>(/*use32bitIndices=*/true, /*use4componentVertices=*/false);
+      for (std::size_t i : tris) {
+        const auto& t = mesh.triangles[i];
+        tm->addTriangle(to_bt(mesh.vertices[static_cast<std::size_t>(t.x())]),
+                        to_bt(mesh.vertices[static_cast<std::size_t>(t.y())]),
+                        to_bt(mesh.vertices[static_cast<std::size_t>(t.z())]), /*removeDuplicateVertices=*/false);
+      }
+      auto shape = std::make_unique<btBvhTriangleMeshShape>(tm.get(), /*useQuantizedAabbCompression=*/true);
+      shape->setMargin(0.002);
+      btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, shape.get(), btVector3(0, 0, 0));
+      info.m_friction = 0.2;
+      info.m_restitution = 0.0;
+      auto rb = std::make_unique<btRigidBody>(info);
+      world.addRigidBody(rb.get());
+      tri_meshes.push_back(std::move(tm));
+      tri_shapes.push_back(std::move(shape));
+      statics.push_back(std::move(rb));
+    }
+  }
 
   static void pre_tick(btDynamicsWorld* w, btScalar) {
     auto* self = static_cast<Impl*>(w->getWorldUserInfo());
@@ -94,6 +151,40 @@ void PhysicsWorld::store(BodyState& s) const {
   s.q_WB = Quat(q.w(), q.x(), q.y(), q.z());
   s.v_half_W = from_bt(b.getLinearVelocity());
   s.w_half_W = from_bt(b.getAngularVelocity());
+}
+
+ContactSummary PhysicsWorld::contacts() const {
+  ContactSummary c;
+  btDispatcher& d = impl_->dispatcher;
+  const btCollisionObject* vehicle = impl_->body.get();
+  double best = -1.0;
+  for (int i = 0; i < d.getNumManifolds(); ++i) {
+    const btPersistentManifold* mf = d.getManifoldByIndexInternal(i);
+    const bool a_is_vehicle = mf->getBody0() == vehicle;
+    if (!a_is_vehicle && mf->getBody1() != vehicle) continue;
+    for (int j = 0; j < mf->getNumContacts(); ++j) {
+      const btManifoldPoint& pt = mf->getContactPoint(j);
+      // A point counts if it pushed this substep or overlaps (cached points within the margin
+      // that did neither are not contacts).
+      if (pt.getAppliedImpulse() <= 0.0 && pt.getDistance() > 0.0) continue;
+      c.touching = true;
+      c.impulse += pt.getAppliedImpulse();
+      c.penetration = std::max(c.penetration, -static_cast<double>(pt.getDistance()));
+      if (pt.getAppliedImpulse() > best) {
+        best = pt.getAppliedImpulse();
+        // m_normalWorldOnB points from B towards A.
+        const btVector3 n = a_is_vehicle ? pt.m_normalWorldOnB : -pt.m_normalWorldOnB;
+        c.normal_W = from_bt(n);
+        c.point_W = from_bt(a_is_vehicle ? pt.getPositionWorldOnB() : pt.getPositionWorldOnA());
+      }
+    }
+  }
+  return c;
+}
+
+void PhysicsWorld::clear_contacts() {
+  btOverlappingPairCache* cache = impl_->world.getBroadphase()->getOverlappingPairCache();
+  cache->cleanProxyFromPairs(impl_->body->getBroadphaseHandle(), &impl_->dispatcher);
 }
 
 void PhysicsWorld::substep(double h, SubstepHandler& handler) {

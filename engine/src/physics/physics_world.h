@@ -25,6 +25,15 @@ struct BodyForces {
   Vec3 torque_W = Vec3::Zero();
 };
 
+// Contact between the vehicle and static geometry after a substep.
+struct ContactSummary {
+  bool touching = false;
+  Vec3 point_W = Vec3::Zero();    // point of the largest impulse, on the static body
+  Vec3 normal_W = Vec3::Zero();   // from the static body towards the vehicle
+  double impulse = 0.0;           // sum of normal impulses of all contact points [N s]
+  double penetration = 0.0;       // deepest penetration [m] (>= 0)
+};
+
 class SubstepHandler {
  public:
   virtual ~SubstepHandler() = default;
@@ -44,6 +53,10 @@ class PhysicsWorld {
   void store(BodyState& body) const;
   // One Bullet step of h seconds; calls handler.forces() from the pre-tick callback.
   void substep(double h, SubstepHandler& handler);
+  // Contacts of the vehicle found in the last substep.
+  ContactSummary contacts() const;
+  // Forgets cached contact points (after a reset: warm starting must not carry over).
+  void clear_contacts();
 
  private:
   struct Impl;

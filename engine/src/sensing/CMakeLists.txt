@@ -1,1 +1,15 @@
-# (placeholder: this module is being written)
+# docksim_sensing: occupancy maps (OctoMap) and sonar. The only code in docksim that includes
+# OctoMap headers; its public headers (docksim/occupancy_map.h, docksim/sonar.h) use Eigen only.
+find_package(octomap REQUIRED)
+
+add_library(docksim_sensing STATIC
+  input_error.cpp
+  triangle_box_overlap.cpp
+  voxel_grid.cpp
+  map_scene_def.cpp
+  occupancy_map.cpp
+  ray_cast.cpp
+  sonar.cpp
+)
+target_include_directories(docksim_sensing PRIVATE ${OCTOMAP_INCLUDE_DIRS})
+target_link_libraries(docksim_sensing PUBLIC docksim PRIVATE ${OCTOMAP_LIBRARIES})

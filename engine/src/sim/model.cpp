@@ -9,7 +9,8 @@ namespace docksim {
 
 SimDef default_sim_def() { return SimDef{}; }
 
-std::shared_ptr<const Model> compile_model(VehicleDef vehicle, CurrentDef current, SimDef sim) {
+std::shared_ptr<const Model> compile_model(VehicleDef vehicle, CurrentDef current, SimDef sim, StationDef station,
+                                           std::vector<TriangleMesh> static_meshes) {
   auto bad = [](const std::string& what) { throw std::invalid_argument(what); };
   if (!(sim.physics_step > 0.0) || !std::isfinite(sim.physics_step))
     bad(fmt::format("physics_step must be > 0 (got {:g})", sim.physics_step));
@@ -28,6 +29,8 @@ std::shared_ptr<const Model> compile_model(VehicleDef vehicle, CurrentDef curren
   m->vehicle = std::move(vehicle);
   m->current = current;
   m->sim = sim;
+  m->station = std::move(station);
+  m->static_meshes = std::move(static_meshes);
   m->hydro = make_hydro_model(m->vehicle, sim.water_density, sim.gravity);
   m->allocation = thrust_allocation(m->vehicle);
   m->substeps_per_control = static_cast<int>(n);

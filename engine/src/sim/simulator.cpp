@@ -47,6 +47,12 @@ class SubstepStages final : public SubstepHandler {
   State& s_;
 };
 
+void record_contacts(State& s, const ContactSummary& c, double t) {
+  if (c.touching && !s.touching) s.contact_events.push_back({t, c.point_W, c.normal_W, c.impulse});
+  s.touching = c.touching;
+  s.contact_impulse += c.impulse;
+}
+
 bool body_is_sane(const BodyState& b) {
   const double kMaxSpeed = 1e3, kMaxRate = 1e3;  // far beyond any vehicle: the state diverged
   return b.p_W.allFinite() && b.q_WB.coeffs().allFinite() && b.v_half_W.allFinite() && b.w_half_W.allFinite() &&
@@ -69,6 +75,7 @@ State Simulator::initial_state(const Vec6& eta0, const Vec6& nu0, std::uint64_t 
   s.commands.assign(n, 0.0);
   s.rpm.assign(n, 0.0);
   s.thrust.assign(n, 0.0);
+  s.contact_events.reserve(static_cast<std::size_t>(m.substeps_per_control));
   s.current = current_initial(m.current, seed);
   s.current_W = current_velocity_W(m.current, s.current);
   s.body.p_W = eta0.head<3>();
@@ -101,10 +108,15 @@ void Simulator::step(State& s, std::span<const double> commands) {
   const BodyState before = s.body;
   const double h = m.sim.physics_step;
   world_->load(s.body);
+  if (s.step == 0 && s.t == 0.0) world_->clear_contacts();  // a fresh episode keeps no contact cache
+  s.contact_events.clear();
+  s.contact_impulse = 0.0;
   SubstepStages stages(m, s);
   for (int k = 0; k < m.substeps_per_control; ++k) {
     world_->substep(h, stages);        // thrusters -> current -> hydrodynamics -> Bullet
     world_->store(s.body);
+    if (!m.static_meshes.empty()) record_contacts(s, world_->contacts(), s.t + (k + 1) * h);
+    for (double T : s.thrust) s.energy += std::fabs(T) * h;  // thrust held over this substep
     s.tau_thrust_B = thruster_stage(m.vehicle, m.allocation, s.commands, s.rpm, s.thrust, h);
     current_advance(m.current, s.current, h);
     s.current_W = current_velocity_W(m.current, s.current);

@@ -1,0 +1,110 @@
+#include "baseline/los_pid.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/SVD>
+
+#include "docksim/kinematics.h"
+
+namespace docksim::agents {
+
+BaselineController::BaselineController(const DockingEnv& env, BaselineConfig config)
+    : cfg_(config), mode_(env.model().sim.mode), dt_(env.model().sim.control_step) {
+  rows_ = mode_ == Mode::kSixDof ? std::vector<int>{0, 1, 2, 4, 5} : std::vector<int>{0, 1, 5};
+  const auto& act = env.actuated();
+  Eigen::MatrixXd A(static_cast<Eigen::Index>(rows_.size()), static_cast<Eigen::Index>(act.size()));
+  for (std::size_t j = 0; j < act.size(); ++j) {
+    for (std::size_t i = 0; i < rows_.size(); ++i)
+      A(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) =
+          env.model().allocation(rows_[i], static_cast<Eigen::Index>(act[j]));
+    const ThrusterDef& t = env.model().vehicle.thrusters[act[j]];
+    k_.push_back(t.thrust_coefficient);
+    max_rpm_.push_back(t.max_rpm);
+    max_thrust_.push_back(std::min(t.max_thrust, t.thrust_coefficient * t.max_rpm * t.max_rpm));
+  }
+  pinv_ = A.completeOrthogonalDecomposition().pseudoInverse();
+  const DampingDef& d = env.model().vehicle.damping;
+  d_lin_ = d.linear(0, 0);
+  d_quad_ = d.forward_speed(0, 0) + d.quadratic(0, 0);
+}
+
+void BaselineController::reset() {
+  phase_ = Phase::kToEntry;
+  i_surge_ = i_sway_ = 0.0;
+}
+
+std::vector<double> BaselineController::act(std::span<const float> obs) {
+  const bool six = mode_ == Mode::kSixDof;
+  // Observation layout (env.h).
+  const double x = obs[0], y = obs[1], z = six ? obs[2] : 0.0;
+  const double theta = six ? obs[4] : 0.0, psi = six ? obs[5] : obs[2];
+  const double u = six ? obs[6] : obs[3], v = six ? obs[7] : obs[4], w = six ? obs[8] : 0.0;
+  const double q = six ? obs[10] : 0.0, r = six ? obs[11] : obs[5];
+
+  // --- Guidance: phase, target heading and speed.
+  if (phase_ == Phase::kToEntry && x > cfg_.front_x && std::fabs(y) > cfg_.axis_capture_y) {
+    phase_ = Phase::kDetour;  // behind or beside the station: go around it first
+    side_ = y >= 0 ? 1.0 : -1.0;
+  }
+  if (phase_ == Phase::kToEntry && x < cfg_.front_x - 0.5 && std::fabs(y) < cfg_.axis_capture_y &&
+      std::fabs(wrap_angle(psi)) < 0.8)
+    phase_ = Phase::kAxis;  // already on the axis and facing the station
+  double psi_d = 0.0, u_d = cfg_.cruise_speed;
+  bool crab = false;  // null the lateral offset with sway force
+  if (phase_ == Phase::kDetour) {
+    const double tx = -cfg_.detour_distance, ty = side_ * cfg_.detour_y;
+    psi_d = std::atan2(ty - y, tx - x);
+    if (std::hypot(tx - x, ty - y) < cfg_.waypoint_radius || x < tx) phase_ = Phase::kToEntry;
+  } else if (phase_ == Phase::kToEntry) {
+    // Bearing to the entry point on the axis; slow down near it so the turn onto the axis is tight.
+    const double ex = -cfg_.entry_distance;
+    const double d = std::hypot(ex - x, y);
+    psi_d = std::atan2(-y, ex - x);
+    u_d = cfg_.final_speed + (cfg_.cruise_speed - cfg_.final_speed) * std::clamp((d - 1.0) / 3.0, 0.0, 1.0);
+    if (d < cfg_.waypoint_radius || (std::fabs(y) < 0.5 * cfg_.axis_capture_y && x < ex + 1.0)) phase_ = Phase::kAxis;
+  } else {
+    // Line of sight along the docking axis (y = 0, heading +x), crabbing onto it when aligned.
+    psi_d = -std::atan(y / cfg_.lookahead);
+    const double dist = std::hypot(x, y);
+    const double ramp = std::clamp((dist - 1.0) / cfg_.slow_down_distance, 0.0, 1.0);
+    u_d = cfg_.final_speed + (cfg_.cruise_speed - cfg_.final_speed) * ramp;
+    crab = std::fabs(wrap_angle(psi)) < 0.6;
+    // Off the axis right in front of the mouth: hold position and crab onto the axis.
+    if (x > cfg_.front_x && std::fabs(y) > cfg_.mouth_half_width) u_d = 0.0;
+  }
+  // --- Control: wrench [X, Y, (Z,) (M,) N].
+  const double e_psi = wrap_angle(psi_d - psi);
+  // Slow down while turning hard so the turn stays tight.
+  const double u_cmd = u_d * std::clamp(1.0 - std::fabs(e_psi) / 1.0, 0.3, 1.0);
+  const double e_u = u_cmd - u;
+  i_surge_ = std::clamp(i_surge_ + e_u * dt_, -2.0, 2.0);
+  // Feed-forward: the vehicle's own surge damping at the commanded speed.
+  const double X = cfg_.kp_surge * e_u + cfg_.ki_surge * i_surge_ + d_lin_ * u_cmd + d_quad_ * u_cmd * std::fabs(u_cmd);
+  const double N = cfg_.kp_yaw * e_psi - cfg_.kd_yaw * r;
+  double Y = 0.0;
+  if (crab) {
+    // Lateral velocity in the station frame from body velocities (small heading error).
+    const double vy_S = u * std::sin(psi) + v * std::cos(psi);
+    i_sway_ = std::clamp(i_sway_ + y * dt_, -1.0, 1.0);
+    Y = -(cfg_.kp_sway * y + cfg_.kd_sway * vy_S + cfg_.ki_sway * i_sway_) * std::cos(psi);
+  }
+  Eigen::VectorXd wrench(static_cast<Eigen::Index>(rows_.size()));
+  if (six) {
+    const double Z = -(cfg_.kp_depth * z + cfg_.kd_depth * w);
+    const double M = -(cfg_.kp_pitch * theta + cfg_.kd_pitch * q);
+    wrench << X, Y, Z, M, N;
+  } else {
+    wrench << X, Y, N;
+  }
+  const Eigen::VectorXd T = pinv_ * wrench;
+  std::vector<double> cmd(static_cast<std::size_t>(T.size()));
+  for (std::size_t i = 0; i < cmd.size(); ++i) {
+    const double Ti = std::clamp(T(static_cast<Eigen::Index>(i)), -max_thrust_[i], max_thrust_[i]);
+    const double n = std::copysign(std::sqrt(std::fabs(Ti) / k_[i]), Ti);
+    cmd[i] = std::clamp(n / max_rpm_[i], -1.0, 1.0);
+  }
+  return cmd;
+}
+
+}  // namespace docksim::agents

@@ -1,0 +1,46 @@
+// docksim — running episodes of a controller in an environment, and what they leave behind.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "controller.h"
+#include "docksim/env.h"
+
+namespace docksim::agents {
+
+struct EpisodeRecord {
+  int index = 0;
+  bool success = false;
+  EndReason reason = EndReason::kNone;
+  int steps = 0;
+  double time = 0.0;          // [s] simulated
+  double ret = 0.0;           // sum of rewards
+  int contacts = 0;
+  double energy = 0.0;        // [N s]
+  double final_distance = 0.0;
+};
+
+// Called after reset (step 0, action empty) and after every step with the action applied.
+using StepObserver = std::function<void(const DockingEnv&, const StepResult&, std::span<const double> action)>;
+
+// One episode: reset(seed) (or continue the env's RNG when seed is empty), act until
+// terminated or truncated.
+EpisodeRecord run_episode(DockingEnv& env, Controller& controller, std::optional<std::uint64_t> seed,
+                          const StepObserver& observer = {});
+
+struct RunSummary {
+  int episodes = 0, docked = 0;
+  double success_rate = 0.0;
+  double mean_steps_to_goal = 0.0;   // over docked episodes (NaN if none)
+  double mean_time_to_goal = 0.0;    // [s] over docked episodes
+  double mean_return = 0.0, std_return = 0.0;
+  double mean_contacts = 0.0;
+  int total_contacts = 0;
+  double mean_energy = 0.0;          // [N s]
+};
+RunSummary summarize(const std::vector<EpisodeRecord>& records);
+
+}  // namespace docksim::agents

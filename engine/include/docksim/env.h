@@ -1,0 +1,107 @@
+// docksim — the docking environment, with Gymnasium semantics.
+//
+//   reset(seed) -> (obs, info)      step(action) -> (obs, reward, terminated, truncated, info)
+//
+// Observation (float32), positions of the NOSE relative to the docking goal in the station
+// frame S, angles relative to S, body velocities (SNAME), actuated rotor speeds / max_rpm:
+//   planar: [x, y, psi, u, v, r, n_1..n_k]
+//   6 DOF:  [x, y, z, phi, theta, psi, u, v, w, p, q, r, n_1..n_k]
+// Every value is clipped to the declared bounds (positions to the workspace widened by 2 m,
+// angles to [-pi, pi], speeds to +-5 m/s, rates to +-5 rad/s, rotor speeds to [-1, 1]).
+// Action: one value per actuated thruster (task.actuated, default all), in [-1, 1]; values
+// outside are clipped, non-finite values throw std::invalid_argument.
+// terminated: docked, left the workspace, contact (if task.terminate_on_collision), diverged.
+// truncated: the step limit (task.max_steps) without termination.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "docksim/random.h"
+#include "docksim/reward.h"
+#include "docksim/scenario.h"
+#include "docksim/simulator.h"
+
+namespace docksim {
+
+struct Box {
+  std::vector<float> low, high;
+  std::vector<std::string> names;
+  std::size_t size() const { return low.size(); }
+  bool contains(std::span<const float> x) const;
+};
+
+enum class EndReason { kNone, kDocked, kLeftWorkspace, kCollision, kDiverged, kTimeLimit };
+const char* to_string(EndReason r);
+
+struct StepInfo {
+  bool success = false;
+  EndReason reason = EndReason::kNone;
+  int steps = 0;                  // control steps in this episode
+  double distance = 0.0;          // |nose - goal| [m] (x, y; and z in 6 DOF)
+  bool inside_region = false;
+  int contacts = 0;               // contact onsets in this episode
+  double energy = 0.0;            // sum |thrust| dt this episode [N s]
+  std::vector<RewardTerm> reward_terms;  // this step's components (sum = reward)
+};
+
+struct StepResult {
+  std::vector<float> obs;
+  double reward = 0.0;
+  bool terminated = false;
+  bool truncated = false;
+  StepInfo info;
+};
+
+class DockingEnv {
+ public:
+  explicit DockingEnv(std::shared_ptr<const ScenarioDef> scenario);
+
+  const Box& observation_space() const { return obs_space_; }
+  const Box& action_space() const { return act_space_; }
+
+  // New episode. With a seed the environment's RNG is re-seeded (Gymnasium semantics); without
+  // one it continues, so episode k of a run is fixed by the first seed.
+  StepResult reset(std::optional<std::uint64_t> seed = std::nullopt);
+  // reset() with a given start (body origin in S, yaw in S): for tests and replays.
+  StepResult reset_to(const Vec3& p_S, double yaw_S, std::uint64_t current_seed = 0);
+  StepResult step(std::span<const double> action);
+
+  const State& state() const { return state_; }
+  const Model& model() const { return *model_; }
+  const ScenarioDef& scenario() const { return *scenario_; }
+  // Indices of the actuated thrusters in the vehicle's thruster list, in action order.
+  const std::vector<std::size_t>& actuated() const { return actuated_; }
+  // Nose position relative to the goal in the station frame, and yaw/pitch relative to S.
+  Vec3 nose_rel_S() const;
+
+ private:
+  StepResult observe(double reward, bool terminated, bool truncated);
+  StepResult start(const Vec3& p_S, double yaw_S, std::uint64_t current_seed);
+
+  std::shared_ptr<const ScenarioDef> scenario_;
+  std::shared_ptr<const Model> model_;
+  std::unique_ptr<Simulator> sim_;
+  StationFrame frame_;
+  std::vector<std::size_t> actuated_;
+  Box obs_space_, act_space_;
+  State state_;
+  Rng rng_;
+  std::vector<double> commands_;     // full thruster command vector
+  std::vector<double> n_norm_, thrust_act_;
+  StepInfo info_;
+  int contacts_ = 0;
+};
+
+// Draws a start (body origin in S, yaw in S) from the task's spawn distribution.
+struct Spawn {
+  Vec3 p_S;
+  double yaw_S;
+};
+Spawn draw_spawn(const SpawnDef& def, const Vec3& goal_S, Mode mode, Rng& rng);
+
+}  // namespace docksim

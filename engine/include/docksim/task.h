@@ -1,0 +1,54 @@
+// docksim — task definition: workspace, spawn distribution, termination and reward choice.
+// Positions are in the station frame S (station.h); the workspace is checked on the nose.
+#pragma once
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "docksim/types.h"
+
+namespace docksim {
+
+enum class SpawnType {
+  kBand,         // |x| and |y| each uniform in [band_min, band_max], random signs (4 quadrants)
+  kUniformRing,  // radius uniform in [ring_min, ring_max] (area-uniform), bearing uniform
+  kFixed,        // position and yaw as given
+};
+
+struct SpawnDef {
+  SpawnType type = SpawnType::kBand;
+  double band_min = 7.0, band_max = 8.6;   // [m] kBand
+  double ring_min = 6.0, ring_max = 8.0;   // [m] kUniformRing
+  Vec3 position_S = Vec3(-8.0, 0.0, 0.0);  // [m] kFixed: body origin
+  double yaw = 0.0;                        // [rad] kFixed: heading in S
+  double yaw_noise = 0.2;                  // [rad] std of N(0, .) added to "pointing at the goal"
+  double depth_min = 0.0, depth_max = 0.0; // [m] z offset in S, uniform (6 DOF; 0 in planar)
+};
+
+enum class RewardType { kContinuous, kAnderlini, kDistance };
+
+// Reward weights (task issue; defaults = the paper's final code, facts.md).
+struct RewardDef {
+  RewardType type = RewardType::kContinuous;
+  double w_distance_outside = 30.0;   // w_d outside the region
+  double w_distance_inside = 5.0;     // w_d inside the region
+  std::vector<double> w_thrust = {2.0, 5.0, 5.0};  // per action, on |n_i| (normalised rpm)
+  double w_y = 1.2, w_yaw = 1.3;      // R_align inside the region
+  double w_z = 1.2, w_pitch = 1.3;    // R_align, 6 DOF only
+  double goal = 15000.0;              // added on the success step
+  double violation = -25000.0;        // replaces the step reward when the workspace is left
+  double w_distance = 1.0;            // kDistance: -w_distance * d
+};
+
+struct TaskDef {
+  int max_steps = 150;                       // episode length limit (truncation)
+  std::vector<std::string> actuated;         // thruster names in action order (empty: all)
+  Vec3 workspace_min_S = Vec3(-9, -9, -INFINITY); // [m] nose must stay inside (z ignored in planar;
+  Vec3 workspace_max_S = Vec3(9, 9, INFINITY);    //     6 DOF needs finite z bounds)
+  SpawnDef spawn;
+  bool terminate_on_collision = false;       // end the episode at the first contact
+  RewardDef reward;
+};
+
+}  // namespace docksim

@@ -1,0 +1,221 @@
+#include "docksim/env.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "docksim/kinematics.h"
+
+namespace docksim {
+
+const char* to_string(EndReason r) {
+  switch (r) {
+    case EndReason::kNone: return "";
+    case EndReason::kDocked: return "docked";
+    case EndReason::kLeftWorkspace: return "left_workspace";
+    case EndReason::kCollision: return "collision";
+    case EndReason::kDiverged: return "diverged";
+    case EndReason::kTimeLimit: return "time_limit";
+  }
+  return "?";
+}
+
+bool Box::contains(std::span<const float> x) const {
+  if (x.size() != low.size()) return false;
+  for (std::size_t i = 0; i < x.size(); ++i)
+    if (!(x[i] >= low[i] && x[i] <= high[i])) return false;
+  return true;
+}
+
+namespace {
+
+constexpr float kPi = static_cast<float>(std::numbers::pi);
+constexpr float kMaxSpeed = 5.0f, kMaxRate = 5.0f, kMargin = 2.0f;
+
+void add(Box& b, const std::string& name, float lo, float hi) {
+  b.names.push_back(name);
+  b.low.push_back(lo);
+  b.high.push_back(hi);
+}
+
+}  // namespace
+
+DockingEnv::DockingEnv(std::shared_ptr<const ScenarioDef> scenario)
+    : scenario_(std::move(scenario)), model_(compile_scenario(*scenario_)),
+      sim_(std::make_unique<Simulator>(model_)), frame_(station_frame(scenario_->station)) {
+  const VehicleDef& v = model_->vehicle;
+  const TaskDef& t = scenario_->task;
+  if (t.actuated.empty()) {
+    for (std::size_t i = 0; i < v.thrusters.size(); ++i) actuated_.push_back(i);
+  } else {
+    for (const auto& name : t.actuated)
+      for (std::size_t i = 0; i < v.thrusters.size(); ++i)
+        if (v.thrusters[i].name == name) actuated_.push_back(i);
+  }
+  const bool six = model_->sim.mode == Mode::kSixDof;
+  const Vec3 goal = scenario_->station.docking.goal_S;
+  const char* axes[3] = {"x", "y", "z"};
+  for (int i = 0; i < (six ? 3 : 2); ++i)
+    add(obs_space_, axes[i], static_cast<float>(t.workspace_min_S(i) - goal(i)) - kMargin,
+        static_cast<float>(t.workspace_max_S(i) - goal(i)) + kMargin);
+  if (six) {
+    add(obs_space_, "phi", -kPi, kPi);
+    add(obs_space_, "theta", -kPi / 2, kPi / 2);
+  }
+  add(obs_space_, "psi", -kPi, kPi);
+  for (const char* n : {"u", "v"}) add(obs_space_, n, -kMaxSpeed, kMaxSpeed);
+  if (six) {
+    add(obs_space_, "w", -kMaxSpeed, kMaxSpeed);
+    add(obs_space_, "p", -kMaxRate, kMaxRate);
+    add(obs_space_, "q", -kMaxRate, kMaxRate);
+  }
+  add(obs_space_, "r", -kMaxRate, kMaxRate);
+  for (std::size_t i : actuated_) {
+    add(obs_space_, "n_" + v.thrusters[i].name, -1.0f, 1.0f);
+    add(act_space_, v.thrusters[i].name, -1.0f, 1.0f);
+  }
+  if (t.reward.type == RewardType::kContinuous && t.reward.w_thrust.size() != actuated_.size() &&
+      t.reward.w_thrust.size() != 1)
+    throw LoadError({scenario_->file, 0, 0}, "task.reward.w_thrust",
+                    fmt::format("expected one weight per actuated thruster (got {}, expected {})",
+                                t.reward.w_thrust.size(), actuated_.size()));
+  commands_.assign(v.thrusters.size(), 0.0);
+  n_norm_.assign(actuated_.size(), 0.0);
+  thrust_act_.assign(actuated_.size(), 0.0);
+  info_.reward_terms = reward_terms(t.reward, model_->sim.mode);
+  rng_.seed(derive_seed(scenario_->seed, /*stream: spawns*/ 2));
+}
+
+Vec3 DockingEnv::nose_rel_S() const {
+  const Vec3 nose_W = state_.body.p_W + state_.body.q_WB * model_->vehicle.nose_B;
+  return frame_.to_station(nose_W) - scenario_->station.docking.goal_S;
+}
+
+StepResult DockingEnv::reset(std::optional<std::uint64_t> seed) {
+  if (seed) rng_.seed(derive_seed(*seed, /*stream: spawns*/ 2));
+  const Spawn sp = draw_spawn(scenario_->task.spawn, scenario_->station.docking.goal_S, model_->sim.mode, rng_);
+  return start(sp.p_S, sp.yaw_S, rng_());
+}
+
+StepResult DockingEnv::reset_to(const Vec3& p_S, double yaw_S, std::uint64_t current_seed) {
+  return start(p_S, yaw_S, current_seed);
+}
+
+StepResult DockingEnv::start(const Vec3& p_S, double yaw_S, std::uint64_t current_seed) {
+  // Pose in S -> world: position and heading (level in S).
+  const Mat3 R_WB = frame_.R_WS * quat_from_euler(0, 0, yaw_S).toRotationMatrix();
+  const Vec3 e = euler_from_quat(Quat(R_WB));
+  Vec6 eta0;
+  eta0 << frame_.to_world(p_S), e;
+  state_ = sim_->initial_state(eta0, Vec6::Zero(), current_seed);
+  contacts_ = 0;
+  return observe(0.0, false, false);
+}
+
+StepResult DockingEnv::step(std::span<const double> action) {
+  if (action.size() != actuated_.size())
+    throw std::invalid_argument(fmt::format("expected an action of {} values (got {})", actuated_.size(), action.size()));
+  for (std::size_t i = 0; i < action.size(); ++i) {
+    if (!std::isfinite(action[i]))
+      throw std::invalid_argument(fmt::format("action[{}] ('{}') is not finite (got {})", i,
+                                              act_space_.names[i], action[i]));
+    commands_[actuated_[i]] = std::clamp(action[i], -1.0, 1.0);
+  }
+  sim_->step(state_, commands_);
+  contacts_ += static_cast<int>(state_.contact_events.size());
+
+  const TaskDef& t = scenario_->task;
+  const Mode mode = model_->sim.mode;
+  const Vec3 rel = nose_rel_S();
+  const Vec3 goal = scenario_->station.docking.goal_S;
+  const Vec3 e = euler_from_quat(Quat(frame_.R_WS.transpose() * state_.body.q_WB.toRotationMatrix()));
+  const bool inside = in_docking_region(scenario_->station.docking, rel + goal, mode);
+  const bool success = docking_success(scenario_->station.docking, rel + goal, e(2), e(1), mode);
+  bool left = false;
+  for (int i = 0; i < (mode == Mode::kSixDof ? 3 : 2); ++i) {
+    const double x = rel(i) + goal(i);
+    left = left || x < t.workspace_min_S(i) || x > t.workspace_max_S(i);
+  }
+  const bool diverged = state_.status != SimStatus::kOk;
+  const bool collided = t.terminate_on_collision && !state_.contact_events.empty();
+
+  info_.reason = EndReason::kNone;
+  if (diverged) info_.reason = EndReason::kDiverged;
+  else if (success) info_.reason = EndReason::kDocked;
+  else if (left) info_.reason = EndReason::kLeftWorkspace;
+  else if (collided) info_.reason = EndReason::kCollision;
+  const bool terminated = info_.reason != EndReason::kNone;
+  const bool truncated = !terminated && state_.step >= t.max_steps;
+  if (truncated) info_.reason = EndReason::kTimeLimit;
+
+  for (std::size_t i = 0; i < actuated_.size(); ++i) {
+    const ThrusterDef& th = model_->vehicle.thrusters[actuated_[i]];
+    n_norm_[i] = state_.rpm[actuated_[i]] / th.max_rpm;
+    thrust_act_[i] = state_.thrust[actuated_[i]];
+  }
+  RewardInputs in;
+  in.nose_rel_S = rel;
+  in.yaw = e(2);
+  in.pitch = e(1);
+  in.nu = nu(state_);
+  in.n_norm = n_norm_;
+  in.thrust = thrust_act_;
+  in.inside_region = inside;
+  in.success = success && !diverged;
+  in.left_workspace = left && !success && !diverged;
+  in.mode = mode;
+  const double r = diverged ? 0.0 : reward(t.reward, in, info_.reward_terms);
+  if (diverged)
+    for (auto& term : info_.reward_terms) term.value = 0.0;
+  return observe(r, terminated, truncated);
+}
+
+StepResult DockingEnv::observe(double reward_value, bool terminated, bool truncated) {
+  const Mode mode = model_->sim.mode;
+  const bool six = mode == Mode::kSixDof;
+  const Vec3 rel = nose_rel_S();
+  const Vec3 e = euler_from_quat(Quat(frame_.R_WS.transpose() * state_.body.q_WB.toRotationMatrix()));
+  const Vec6 n = nu(state_);
+  StepResult out;
+  out.obs.reserve(obs_space_.size());
+  out.obs.push_back(static_cast<float>(rel.x()));
+  out.obs.push_back(static_cast<float>(rel.y()));
+  if (six) {
+    out.obs.push_back(static_cast<float>(rel.z()));
+    out.obs.push_back(static_cast<float>(e(0)));
+    out.obs.push_back(static_cast<float>(e(1)));
+  }
+  out.obs.push_back(static_cast<float>(e(2)));
+  out.obs.push_back(static_cast<float>(n(0)));
+  out.obs.push_back(static_cast<float>(n(1)));
+  if (six) {
+    out.obs.push_back(static_cast<float>(n(2)));
+    out.obs.push_back(static_cast<float>(n(3)));
+    out.obs.push_back(static_cast<float>(n(4)));
+  }
+  out.obs.push_back(static_cast<float>(n(5)));
+  for (std::size_t i : actuated_)
+    out.obs.push_back(static_cast<float>(state_.rpm[i] / model_->vehicle.thrusters[i].max_rpm));
+  for (std::size_t i = 0; i < out.obs.size(); ++i) out.obs[i] = std::clamp(out.obs[i], obs_space_.low[i], obs_space_.high[i]);
+
+  info_.steps = static_cast<int>(state_.step);
+  info_.distance = six ? rel.norm() : std::hypot(rel.x(), rel.y());
+  info_.inside_region = in_docking_region(scenario_->station.docking, rel + scenario_->station.docking.goal_S, mode);
+  info_.success = info_.reason == EndReason::kDocked;
+  info_.contacts = contacts_;
+  info_.energy = state_.energy;
+  if (state_.step == 0) {
+    info_.reason = EndReason::kNone;
+    for (auto& term : info_.reward_terms) term.value = 0.0;
+  }
+  out.reward = reward_value;
+  out.terminated = terminated;
+  out.truncated = truncated;
+  out.info = info_;
+  return out;
+}
+
+}  // namespace docksim

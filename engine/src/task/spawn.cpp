@@ -1,0 +1,35 @@
+#include <cmath>
+#include <numbers>
+
+#include "docksim/env.h"
+
+namespace docksim {
+
+Spawn draw_spawn(const SpawnDef& def, const Vec3& goal_S, Mode mode, Rng& rng) {
+  Spawn s;
+  switch (def.type) {
+    case SpawnType::kFixed:
+      s.p_S = def.position_S;
+      s.yaw_S = def.yaw + def.yaw_noise * standard_normal(rng);
+      return s;
+    case SpawnType::kBand: {
+      const double ax = uniform(rng, def.band_min, def.band_max), ay = uniform(rng, def.band_min, def.band_max);
+      const double sx = uniform01(rng) < 0.5 ? -1.0 : 1.0, sy = uniform01(rng) < 0.5 ? -1.0 : 1.0;
+      s.p_S = Vec3(goal_S.x() + sx * ax, goal_S.y() + sy * ay, goal_S.z());
+      break;
+    }
+    case SpawnType::kUniformRing: {
+      const double u = uniform01(rng);  // area-uniform radius
+      const double r = std::sqrt(def.ring_min * def.ring_min + u * (def.ring_max * def.ring_max - def.ring_min * def.ring_min));
+      const double th = uniform(rng, -std::numbers::pi, std::numbers::pi);
+      s.p_S = Vec3(goal_S.x() + r * std::cos(th), goal_S.y() + r * std::sin(th), goal_S.z());
+      break;
+    }
+  }
+  if (mode == Mode::kSixDof) s.p_S.z() += uniform(rng, def.depth_min, def.depth_max);
+  const Vec3 to_goal = goal_S - s.p_S;
+  s.yaw_S = std::atan2(to_goal.y(), to_goal.x()) + def.yaw_noise * standard_normal(rng);
+  return s;
+}
+
+}  // namespace docksim

@@ -1,0 +1,210 @@
+// The environment API: spaces, spawns, Gymnasium termination semantics, seeding, and that
+// each step's reward can be recomputed from what the step reports.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "baseline/los_pid.h"
+#include "docksim/env.h"
+#include "rollout.h"
+#include "support/test_scenarios.h"
+
+using namespace docksim;
+
+namespace {
+
+std::shared_ptr<const ScenarioDef> shipped(const std::string& name) {
+  return std::make_shared<const ScenarioDef>(load_scenario(test::source_path("scenarios/" + name + ".yaml")));
+}
+
+std::uint64_t hash_obs(std::uint64_t h, const std::vector<float>& obs) {
+  for (float x : obs) {
+    std::uint32_t b;
+    std::memcpy(&b, &x, 4);
+    h = (h ^ b) * 0x100000001b3ull;
+  }
+  return h;
+}
+
+}  // namespace
+
+TEST(Env, SpacesOfBothTasks) {
+  DockingEnv planar(shipped("paper-2d"));
+  EXPECT_EQ(planar.observation_space().size(), 9u);
+  EXPECT_EQ(planar.observation_space().names,
+            (std::vector<std::string>{"x", "y", "psi", "u", "v", "r", "n_surge", "n_lat_rear", "n_lat_front"}));
+  EXPECT_EQ(planar.action_space().size(), 3u);
+  DockingEnv six(shipped("pyramid-3d"));
+  EXPECT_EQ(six.observation_space().size(), 17u);
+  EXPECT_EQ(six.action_space().size(), 5u);
+  for (const Box* b : {&planar.action_space(), &six.action_space()})
+    for (std::size_t i = 0; i < b->size(); ++i) {
+      EXPECT_EQ(b->low[i], -1.0f);
+      EXPECT_EQ(b->high[i], 1.0f);
+    }
+}
+
+TEST(Env, EveryObservationLiesInItsSpaceOver10000RandomSteps) {
+  for (const char* name : {"paper-2d", "pyramid-3d"}) {
+    DockingEnv env(shipped(name));
+    Rng rng(5);
+    StepResult r = env.reset(1);
+    int episodes = 0;
+    for (int k = 0; k < 10000; ++k) {
+      ASSERT_TRUE(env.observation_space().contains(r.obs)) << name << " step " << k;
+      std::vector<double> a(env.action_space().size());
+      for (auto& x : a) x = uniform(rng, -1.0, 1.0);
+      r = env.step(a);
+      ASSERT_TRUE(env.observation_space().contains(r.obs)) << name << " step " << k;
+      if (r.terminated || r.truncated) {
+        r = env.reset();
+        ++episodes;
+      }
+    }
+    EXPECT_GT(episodes, 10) << name;
+  }
+}
+
+TEST(Env, SpawnsLieInTheBandAndPointAtTheStation) {
+  auto s = shipped("paper-2d");
+  Rng rng(11);
+  int quadrant[4] = {0, 0, 0, 0};
+  for (int k = 0; k < 10000; ++k) {
+    const Spawn sp = draw_spawn(s->task.spawn, s->station.docking.goal_S, Mode::kPlanar, rng);
+    ASSERT_GE(std::fabs(sp.p_S.x()), 7.0);
+    ASSERT_LE(std::fabs(sp.p_S.x()), 8.6);
+    ASSERT_GE(std::fabs(sp.p_S.y()), 7.0);
+    ASSERT_LE(std::fabs(sp.p_S.y()), 8.6);
+    ASSERT_EQ(sp.p_S.z(), 0.0);
+    quadrant[(sp.p_S.x() > 0) * 2 + (sp.p_S.y() > 0)]++;
+    const double bearing = std::atan2(-sp.p_S.y(), -sp.p_S.x());
+    ASSERT_LT(std::fabs(std::remainder(sp.yaw_S - bearing, 2 * M_PI)), 5 * 0.2);  // 5 sigma
+  }
+  for (int q : quadrant) EXPECT_NEAR(q, 2500, 200);  // all four quadrants
+  auto s3 = shipped("pyramid-3d");
+  double zmin = 1e9, zmax = -1e9;
+  for (int k = 0; k < 2000; ++k) {
+    const Spawn sp = draw_spawn(s3->task.spawn, s3->station.docking.goal_S, Mode::kSixDof, rng);
+    zmin = std::min(zmin, sp.p_S.z());
+    zmax = std::max(zmax, sp.p_S.z());
+  }
+  EXPECT_GE(zmin, -2.0);
+  EXPECT_LE(zmax, 2.0);
+  EXPECT_LT(zmin, -1.9);
+  EXPECT_GT(zmax, 1.9);
+}
+
+TEST(Env, ResetStartsOutsideTheStationAndFixesThePose) {
+  DockingEnv env(shipped("paper-2d"));
+  StepResult r = env.reset(4);
+  EXPECT_EQ(r.info.steps, 0);
+  EXPECT_FALSE(r.terminated || r.truncated);
+  EXPECT_GT(r.info.distance, 7.0);
+  EXPECT_EQ(env.state().body.p_W.z(), 2.0);  // the station's depth
+}
+
+TEST(Env, TimeLimitTruncatesAndDockingTerminates) {
+  DockingEnv env(shipped("paper-2d"));
+  env.reset(2);
+  const std::vector<double> zero(3, 0.0);
+  StepResult r;
+  for (int k = 0; k < 150; ++k) {
+    r = env.step(zero);
+    if (k < 149) ASSERT_FALSE(r.truncated || r.terminated);
+  }
+  EXPECT_TRUE(r.truncated);
+  EXPECT_FALSE(r.terminated);
+  EXPECT_EQ(r.info.reason, EndReason::kTimeLimit);
+  agents::BaselineController c(env);
+  const auto rec = agents::run_episode(env, c, 3);
+  EXPECT_TRUE(rec.success);
+  EXPECT_EQ(rec.reason, EndReason::kDocked);
+}
+
+TEST(Env, LeavingTheWorkspaceTerminatesWithTheViolationReward) {
+  DockingEnv env(shipped("paper-2d"));
+  env.reset_to(Vec3(-7.0, 0.0, 0.0), M_PI);  // pointing away from the station, 1.35 m to the edge... drive out
+  const std::vector<double> full = {1.0, 0.0, 0.0};
+  StepResult r;
+  for (int k = 0; k < 50 && !r.terminated; ++k) r = env.step(full);
+  EXPECT_TRUE(r.terminated);
+  EXPECT_EQ(r.info.reason, EndReason::kLeftWorkspace);
+  EXPECT_EQ(r.reward, -25000.0);
+}
+
+TEST(Env, ActionsAreClippedAndNonFiniteRejected) {
+  DockingEnv env(shipped("paper-2d"));
+  env.reset(1);
+  const std::vector<double> big = {3.0, -2.0, 0.5};
+  env.step(big);
+  EXPECT_EQ(env.state().commands[0], 1.0);
+  EXPECT_EQ(env.state().commands[1], -1.0);
+  const std::vector<double> bad = {0.0, NAN, 0.0};
+  EXPECT_THROW(env.step(bad), std::invalid_argument);
+  const std::vector<double> short_action = {0.0};
+  EXPECT_THROW(env.step(short_action), std::invalid_argument);
+}
+
+TEST(Env, SameSeedSameEpisodes) {
+  auto run = [](std::uint64_t seed) {
+    DockingEnv env(shipped("currents-gauss-markov"));
+    Rng rng(seed + 100);
+    std::uint64_t h = 0xcbf29ce484222325ull;
+    StepResult r = env.reset(seed);
+    for (int k = 0; k < 400; ++k) {
+      h = hash_obs(h, r.obs);
+      std::vector<double> a(3);
+      for (auto& x : a) x = uniform(rng, -1.0, 1.0);
+      r = env.step(a);
+      if (r.terminated || r.truncated) r = env.reset();
+    }
+    return h;
+  };
+  EXPECT_EQ(run(7), run(7));
+  EXPECT_NE(run(7), run(8));
+}
+
+// The reward of every step, recomputed from the observation and the info by the formula of
+// facts.md, matches what the environment returned.
+TEST(Env, StepRewardIsRecomputableFromTheStep) {
+  DockingEnv env(shipped("paper-2d"));
+  agents::BaselineController c(env);
+  StepResult r = env.reset(9);
+  int checked = 0;
+  while (!r.terminated && !r.truncated) {
+    r = env.step(c.act(r.obs));
+    const double x = r.obs[0], y = r.obs[1], psi = r.obs[2];
+    const bool inside = x <= 0 && x >= -3.5 && std::fabs(y) <= -x * std::tan(0.4);
+    double expect = -(inside ? 5.0 : 30.0) * std::hypot(x, y) - 2 * std::fabs(r.obs[6]) - 5 * std::fabs(r.obs[7]) -
+                    5 * std::fabs(r.obs[8]);
+    if (inside) expect += -1.2 * std::fabs(y) - 1.3 * std::fabs(psi);
+    if (r.info.success) expect += 15000;
+    EXPECT_NEAR(r.reward, expect, 1e-3 * (1 + std::fabs(expect))) << "step " << r.info.steps;  // obs are float32
+    ++checked;
+  }
+  EXPECT_TRUE(r.info.success);
+  EXPECT_GT(checked, 20);
+}
+
+// `docksim run` and this API give the same episodes for the same seed.
+TEST(Env, BaselineThroughTheApiMatchesDocksimRun) {
+  const std::string out = (std::filesystem::temp_directory_path() / "docksim_tests" / "run_api").string();
+  const std::string cmd = std::string(DOCKSIM_CLI) + " run " + test::source_path("scenarios/paper-2d.yaml") +
+                          " --episodes 12 --seed 21 --out " + out + " > /dev/null 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  nlohmann::json j = nlohmann::json::parse(std::ifstream(out + "/summary.json"));
+  DockingEnv env(shipped("paper-2d"));
+  agents::BaselineController c(env);
+  std::vector<agents::EpisodeRecord> recs;
+  for (int k = 0; k < 12; ++k) recs.push_back(agents::run_episode(env, c, k == 0 ? std::optional<std::uint64_t>(21) : std::nullopt));
+  const auto s = agents::summarize(recs);
+  EXPECT_EQ(j["success_rate"].get<double>(), s.success_rate);
+  for (int k = 0; k < 12; ++k) {
+    EXPECT_EQ(j["per_episode"][k]["steps"].get<int>(), recs[k].steps);
+    EXPECT_EQ(j["per_episode"][k]["return"].get<double>(), recs[k].ret);
+  }
+}

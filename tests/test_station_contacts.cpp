@@ -1,0 +1,115 @@
+// The vehicle against the station: contacts are reported and the hull never passes through a
+// wall, head-on or glancing, at top speed.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "docksim/env.h"
+#include "docksim/kinematics.h"
+#include "support/test_scenarios.h"
+
+using namespace docksim;
+
+namespace {
+
+// Distance from point p to triangle (a, b, c) (Ericson, Real-Time Collision Detection 5.1.5).
+double point_triangle_distance(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) return (p - a).norm();
+  const Vec3 bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) return (p - b).norm();
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return (p - (a + ab * (d1 / (d1 - d3)))).norm();
+  const Vec3 cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) return (p - c).norm();
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return (p - (a + ac * (d2 / (d2 - d6)))).norm();
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
+    return (p - (b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6))))).norm();
+  const double denom = 1.0 / (va + vb + vc);
+  return (p - (a + ab * (vb * denom) + ac * (vc * denom))).norm();
+}
+
+// Smallest distance from the hull's axis (sampled every 2 cm) to the station surface, minus
+// the hull radius: negative means the hull is inside a wall by that much.
+double hull_clearance(const DockingEnv& env, const TriangleMesh& mesh) {
+  const VehicleDef& v = env.model().vehicle;
+  const double r = 0.5 * v.hull.diameter, half = 0.5 * v.hull.length - r;
+  double best = INFINITY;
+  for (double s = -half; s <= half + 1e-9; s += 0.02) {
+    const Vec3 p = env.state().body.p_W + env.state().body.q_WB * (v.hull.center_B + Vec3(s, 0, 0));
+    for (const auto& t : mesh.triangles)
+      best = std::min(best, point_triangle_distance(p, mesh.vertices[t.x()], mesh.vertices[t.y()], mesh.vertices[t.z()]));
+  }
+  return best - r;
+}
+
+struct Impact {
+  const char* name;
+  Vec3 start_S;   // body origin
+  double yaw_S;
+};
+
+}  // namespace
+
+class WallImpact : public ::testing::TestWithParam<Impact> {};
+
+TEST_P(WallImpact, HullNeverPassesThroughAWallAtTopSpeed) {
+  auto s = std::make_shared<const ScenarioDef>(test::scenario_from_yaml(
+      "impact.yaml", test::scenario_yaml("  workspace: {x: [-20, 20], y: [-20, 20]}\n  actuated: [surge, lat_rear, lat_front]\n")));
+  DockingEnv env(s);
+  env.reset_to(GetParam().start_S, GetParam().yaw_S);
+  const TriangleMesh& mesh = *s->station_mesh_W;
+  double top_speed = 0, min_clearance = INFINITY;
+  int contacts = 0;
+  for (int k = 0; k < 60; ++k) {  // 30 s at full surge thrust
+    const std::vector<double> full = {1.0, 0.0, 0.0};
+    StepResult r = env.step(full);
+    top_speed = std::max(top_speed, nu(env.state())(0));
+    const bool near = (s->station_mesh_W->bounds().exteriorDistance(env.state().body.p_W)) < 2.0;
+    if (near) min_clearance = std::min(min_clearance, hull_clearance(env, mesh));
+    contacts = r.info.contacts;
+    for (const auto& c : env.state().contact_events) {
+      EXPECT_NEAR(c.normal_W.norm(), 1.0, 1e-9);
+      EXPECT_GE(c.impulse, 0.0);
+    }
+  }
+  EXPECT_GT(top_speed, 1.25) << "the impact happened near top speed (1.29 m/s)";
+  EXPECT_GE(contacts, 1) << "the vehicle hit the station";
+  EXPECT_GT(min_clearance, -0.02) << "the hull entered a wall by " << -min_clearance << " m";
+}
+
+// Body origins 1.35 m behind the nose. Head-on: from behind into the back plate (x = 0.02).
+// Glancing: 20 and 35 degrees onto the outer wall of the tube and the cone.
+INSTANTIATE_TEST_SUITE_P(Station, WallImpact,
+                         ::testing::Values(Impact{"HeadOnBackPlate", Vec3(14.0, 0.0, 0.0), M_PI},
+                                           Impact{"HeadOnConeOutside", Vec3(14.0, 0.4, 0.0), M_PI},
+                                           Impact{"GlancingTube20deg", Vec3(12.0, 4.6, 0.0), M_PI + 0.35},
+                                           Impact{"GlancingCone35deg", Vec3(6.0, -6.0, 0.0), M_PI - 0.61},
+                                           Impact{"FrontIntoRim", Vec3(-16.0, 0.5, 0.0), 0.0}),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+TEST(Contacts, EventsCarryTimePointAndNormal) {
+  auto s = std::make_shared<const ScenarioDef>(test::scenario_from_yaml(
+      "contact.yaml", test::scenario_yaml("  workspace: {x: [-20, 20], y: [-20, 20]}\n  actuated: [surge, lat_rear, lat_front]\n")));
+  DockingEnv env(s);
+  env.reset_to(Vec3(6.0, 0.0, 0.0), M_PI);  // nose 4.65 m behind the back plate, pointing at it
+  const std::vector<double> half = {0.6, 0.0, 0.0};
+  bool seen = false;
+  for (int k = 0; k < 40 && !seen; ++k) {
+    env.step(half);
+    for (const auto& c : env.state().contact_events) {
+      seen = true;
+      EXPECT_GT(c.t, 0.0);
+      EXPECT_LE(c.t, env.state().t + 1e-12);
+      EXPECT_NEAR(c.point_W.x(), 0.02, 0.01) << "on the back face of the plate";
+      EXPECT_GT(c.normal_W.x(), 0.9) << "pointing from the station to the vehicle";
+      EXPECT_GT(c.impulse, 0.0);
+    }
+  }
+  EXPECT_TRUE(seen);
+}

@@ -1,0 +1,88 @@
+#include "run_writer.h"
+
+#include <cmath>
+#include <filesystem>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "docksim/trajectory_io.h"
+
+namespace docksim::cli {
+
+RunWriter::RunWriter(std::string dir) : dir_(std::move(dir)) {
+  std::filesystem::create_directories(std::filesystem::path(dir_) / "episodes");
+}
+
+void RunWriter::begin_episode(const DockingEnv& env, int index) {
+  episode_ = index;
+  episode_file_ = std::make_unique<AtomicFile>(fmt::format("{}/episodes/episode_{:03d}.csv", dir_, index));
+  std::vector<std::string> cols = trajectory_columns(env.model().vehicle);
+  n_actions_ = env.action_space().size();
+  for (const auto& name : env.action_space().names) cols.push_back("cmd_" + name);
+  for (const char* c : {"nose_x", "nose_y", "nose_z", "reward"}) cols.push_back(c);
+  for (const auto& term : reward_terms(env.scenario().task.reward, env.model().sim.mode)) cols.push_back(term.name);
+  write_csv_header(episode_file_->out(), cols);
+}
+
+void RunWriter::record(const DockingEnv& env, const StepResult& r, std::span<const double> action) {
+  auto& out = episode_file_->out();
+  write_trajectory_values(out, env.state());
+  for (std::size_t i = 0; i < n_actions_; ++i) out << ',' << format_double(action.empty() ? 0.0 : action[i]);
+  const Vec3 nose = env.nose_rel_S();
+  out << ',' << format_double(nose.x()) << ',' << format_double(nose.y()) << ',' << format_double(nose.z()) << ','
+      << format_double(r.reward);
+  for (const auto& term : r.info.reward_terms) out << ',' << format_double(term.value);
+  out << '\n';
+  for (const ContactEvent& c : env.state().contact_events)
+    event_rows_.push_back(fmt::format("{},{},contact,{},{},{},{},{},{},{}", episode_, format_double(c.t),
+                                      format_double(c.point_W.x()), format_double(c.point_W.y()),
+                                      format_double(c.point_W.z()), format_double(c.normal_W.x()),
+                                      format_double(c.normal_W.y()), format_double(c.normal_W.z()),
+                                      format_double(c.impulse)));
+  if (r.terminated || r.truncated) {
+    const Vec3 p = env.state().body.p_W;
+    event_rows_.push_back(fmt::format("{},{},{},{},{},{},,,,", episode_, format_double(env.state().t),
+                                      to_string(r.info.reason), format_double(p.x()), format_double(p.y()),
+                                      format_double(p.z())));
+  }
+}
+
+void RunWriter::end_episode(const agents::EpisodeRecord&, const DockingEnv&) {
+  episode_file_->commit();
+  episode_file_.reset();
+}
+
+void RunWriter::finish(const std::string& scenario, const std::string& controller, std::uint64_t seed,
+                       const std::vector<agents::EpisodeRecord>& records, const agents::RunSummary& s) {
+  {
+    AtomicFile ev(dir_ + "/events.csv");
+    ev.out() << "episode,t,event,x,y,z,nx,ny,nz,impulse\n";
+    for (const auto& row : event_rows_) ev.out() << row << '\n';
+    ev.commit();
+  }
+  auto num = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); };
+  nlohmann::json j;
+  j["scenario"] = scenario;
+  j["controller"] = controller;
+  j["seed"] = seed;
+  j["episodes"] = s.episodes;
+  j["docked"] = s.docked;
+  j["success_rate"] = s.success_rate;
+  j["mean_steps_to_goal"] = num(s.mean_steps_to_goal);
+  j["mean_time_to_goal_s"] = num(s.mean_time_to_goal);
+  j["mean_return"] = s.mean_return;
+  j["std_return"] = s.std_return;
+  j["total_contacts"] = s.total_contacts;
+  j["mean_contacts"] = s.mean_contacts;
+  j["mean_energy_Ns"] = s.mean_energy;
+  for (const auto& r : records)
+    j["per_episode"].push_back({{"episode", r.index}, {"success", r.success}, {"reason", to_string(r.reason)},
+                                {"steps", r.steps}, {"time_s", r.time}, {"return", r.ret}, {"contacts", r.contacts},
+                                {"energy_Ns", r.energy}, {"final_distance_m", r.final_distance}});
+  AtomicFile f(dir_ + "/summary.json");
+  f.out() << j.dump(2) << '\n';
+  f.commit();
+}
+
+}  // namespace docksim::cli
