@@ -1,0 +1,31 @@
+#include "nn/linear.h"
+
+namespace docksim::nn {
+
+template <typename T>
+void BasicLinear<T>::forward(MatIn<T> X, MatOut<T> Y) const {
+  DOCKSIM_NN_CHECK(X.rows() == in_, "Linear::forward: input rows must equal in_features");
+  DOCKSIM_NN_CHECK(Y.rows() == out_ && Y.cols() == X.cols(), "Linear::forward: output shape");
+  Y.noalias() = W() * X;
+  Y.colwise() += b();
+}
+
+template <typename T>
+void BasicLinear<T>::backward_params(MatIn<T> X, MatIn<T> dY) {
+  DOCKSIM_NN_CHECK(X.rows() == in_ && dY.rows() == out_ && X.cols() == dY.cols(),
+                   "Linear::backward_params shapes");
+  dW().noalias() = dY * X.transpose();
+  db().noalias() = dY.rowwise().sum();
+}
+
+template <typename T>
+void BasicLinear<T>::backward_input(MatIn<T> dY, MatOut<T> dX) const {
+  DOCKSIM_NN_CHECK(dY.rows() == out_ && dX.rows() == in_ && dX.cols() == dY.cols(),
+                   "Linear::backward_input shapes");
+  dX.noalias() = W().transpose() * dY;
+}
+
+template class BasicLinear<float>;
+template class BasicLinear<double>;
+
+}  // namespace docksim::nn
