@@ -24,6 +24,7 @@ add_library(docksim
   src/task/reward.cpp
   src/task/spawn.cpp
   src/task/env.cpp
+  src/task/vec_env.cpp
 )
 target_include_directories(docksim PUBLIC include PRIVATE src)
 target_link_libraries(docksim
@@ -33,3 +34,5 @@ target_link_libraries(docksim
 # Modules with their own libraries (each wraps one third-party library).
 add_subdirectory(src/render)    # OSMesa off-screen renderer: docksim_render
 add_subdirectory(src/sensing)   # OctoMap occupancy maps and sonar: docksim_sensing
+find_package(Threads REQUIRED)
+target_link_libraries(docksim PUBLIC Threads::Threads)

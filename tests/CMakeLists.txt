@@ -20,6 +20,7 @@ add_executable(docksim_tests
   test_station_contacts.cpp
   test_reward.cpp
   test_env.cpp
+  test_vec_env.cpp
 )
 target_compile_definitions(docksim_tests PRIVATE
   DOCKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DOCKSIM_CLI="$<TARGET_FILE:docksim_cli>")

@@ -1,0 +1,65 @@
+// docksim — N docking environments stepped together on a thread pool, with Gymnasium's
+// vector semantics (SyncVectorEnv/AsyncVectorEnv of Gymnasium 0.29, same-step autoreset):
+//   reset(seed): environment i is reset with seed + i;
+//   step(actions): every environment steps; one that terminates or truncates is reset at once
+//   (continuing its own RNG), its returned observation and info are the new episode's first,
+//   and the finished episode's last observation and info are kept in final_obs / final_info.
+// Environment i always runs on the same worker, and environments share nothing, so results
+// are bit-identical to stepping the N environments one after another, for any thread count.
+#pragma once
+
+#include <condition_variable>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "docksim/env.h"
+
+namespace docksim {
+
+struct VecStep {
+  StepResult result;               // reward/terminated/truncated of this step; obs and info
+                                   // of the new episode when the env was reset
+  bool has_final = false;          // the episode ended in this step and the env was reset
+  std::vector<float> final_obs;    // last observation of the finished episode
+  StepInfo final_info;             // its info
+};
+
+class VecEnv {
+ public:
+  VecEnv(std::shared_ptr<const ScenarioDef> scenario, int num_envs, int num_threads);
+  ~VecEnv();
+  VecEnv(const VecEnv&) = delete;
+  VecEnv& operator=(const VecEnv&) = delete;
+
+  int size() const { return static_cast<int>(envs_.size()); }
+  const Box& observation_space() const { return envs_[0]->observation_space(); }
+  const Box& action_space() const { return envs_[0]->action_space(); }
+  const DockingEnv& env(int i) const { return *envs_[static_cast<std::size_t>(i)]; }
+
+  const std::vector<VecStep>& reset(std::uint64_t seed);
+  // actions[i] for environment i (each of action_space().size() values).
+  const std::vector<VecStep>& step(const std::vector<std::vector<double>>& actions);
+
+ private:
+  void run_parallel(const std::function<void(int)>& job);
+  void worker(int t);
+
+  std::vector<std::unique_ptr<DockingEnv>> envs_;
+  std::vector<VecStep> out_;
+  // Thread pool: worker t runs job(i) for i = t, t + T, t + 2T, ...
+  int workers_ = 1;                 // threads_.size() + 1 (the caller is worker 0)
+  std::vector<std::thread> threads_;
+  std::mutex mu_;
+  std::condition_variable cv_start_, cv_done_;
+  const std::function<void(int)>* job_ = nullptr;
+  std::uint64_t generation_ = 0;
+  int pending_ = 0;
+  bool stop_ = false;
+  std::exception_ptr error_;
+};
+
+}  // namespace docksim
