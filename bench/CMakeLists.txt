@@ -7,3 +7,7 @@ if(TARGET docksim_reference)
   target_compile_definitions(docksim_bench_engine PRIVATE DOCKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_libraries(docksim_bench_engine PRIVATE docksim docksim_reference benchmark::benchmark)
 endif()
+
+add_executable(docksim_bench_env env_bench.cpp)
+target_compile_definitions(docksim_bench_env PRIVATE DOCKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(docksim_bench_env PRIVATE docksim benchmark::benchmark)

@@ -12,10 +12,10 @@ rows = [r for r in csv.DictReader(io.StringIO(text[start:]))]
 medians = [r for r in rows if r["name"].endswith("_median")] or rows
 base = None
 print(f"{path}:")
-print(f"{'benchmark':48s} {'time/iter':>12s} {'control_steps/s':>16s} {'substeps/s':>14s} {'ratio':>8s}")
+print(f"{'benchmark':48s} {'time/iter':>12s} {'steps/s':>16s} {'substeps/s':>14s} {'ratio':>8s}")
 for r in medians:
     name = r["name"].replace("_median", "")
-    rate = float(r.get("control_steps") or 0) or 1e9 / float(r["real_time"])
+    rate = float(r.get("control_steps") or r.get("env_steps") or 0) or 1e9 / float(r["real_time"])
     sub = float(r.get("substeps") or 0)
     if base is None:
         base = rate

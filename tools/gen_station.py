@@ -31,7 +31,8 @@ TUBE_LENGTH = 1.80          # throat to the inner face of the back plate (x = 0)
 CONE_LENGTH = 0.80          # mouth to throat
 MOUTH_INNER_RADIUS = 0.55   # 1.10 m mouth
 SEGMENTS = 64               # facets around the axis (multiple of 4: extremes lie on the y, z axes)
-MAX_STEP = 0.10             # longest profile edge; longer edges are split (keeps triangles stout)
+MAX_STEP = 0.30             # longest profile edge; longer edges are split (collision cost grows with
+                            # the triangles near the hull, so no finer than the geometry needs)
 
 X_THROAT = -TUBE_LENGTH
 X_MOUTH = X_THROAT - CONE_LENGTH

@@ -344,8 +344,8 @@ TEST(Station, ObjAndStlAreTheSameDocumentedFunnel) {
   const TriangleMesh obj = load_mesh(def_for(kStations + "funnel_station.obj"));
   const TriangleMesh stl = load_mesh(def_for(kStations + "funnel_station.stl"));
   for (const TriangleMesh* m : {&obj, &stl}) {
-    EXPECT_EQ(m->vertices.size(), 3778u);
-    EXPECT_EQ(m->triangles.size(), 7552u);
+    EXPECT_EQ(m->vertices.size(), 1346u);
+    EXPECT_EQ(m->triangles.size(), 2688u);
     expect_bounds(*m, {kMouthX, -kRmo, -kRmo}, {kBackX, kRmo, kRmo}, 1e-6);  // float32 file
     EXPECT_TRUE(closed_and_oriented(*m));
   }

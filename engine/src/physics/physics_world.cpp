@@ -25,7 +25,10 @@ struct PhysicsWorld::Impl {
   btDbvtBroadphase broadphase;
   btSequentialImpulseConstraintSolver solver;
   btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
-  btCapsuleShapeX hull_capsule;
+  // The hull capsule as a chain of shorter capsules along body x whose union is exactly the
+  // capsule: Bullet tests every station triangle inside a child's bounding box, and a 3 m
+  // capsule lying diagonally has a box far larger than itself.
+  std::vector<std::unique_ptr<btCapsuleShapeX>> hull_segments;
   btCompoundShape hull_shape;
   std::unique_ptr<btRigidBody> body;
   // Static collision geometry (the station), one triangle-mesh body per Model::static_meshes.
@@ -35,19 +38,24 @@ struct PhysicsWorld::Impl {
   SubstepHandler* handler = nullptr;
 
   explicit Impl(const Model& m)
-      : hull_capsule(0.5 * m.vehicle.hull.diameter,
-                     std::max(0.0, m.vehicle.hull.length - m.vehicle.hull.diameter)),
-        hull_shape(/*enableDynamicAabbTree=*/false) {
+      : hull_shape(/*enableDynamicAabbTree=*/true) {
     world.setGravity(btVector3(0, 0, 0));  // weight and buoyancy are in g(eta)
+    world.setForceUpdateAllAabbs(false);   // the station never moves: do not refresh its AABBs every substep
     btContactSolverInfo& solver_info = world.getSolverInfo();
     solver_info.m_numIterations = 30;      // wedged in a funnel the default 10 leaves cm-deep overlaps
     solver_info.m_splitImpulse = 1;
     solver_info.m_splitImpulsePenetrationThreshold = -0.002;
     solver_info.m_erp2 = 0.8;
-    btTransform hull_in_body;
-    hull_in_body.setIdentity();
-    hull_in_body.setOrigin(to_bt(m.vehicle.hull.center_B));
-    hull_shape.addChildShape(hull_in_body, &hull_capsule);
+    const double radius = 0.5 * m.vehicle.hull.diameter;
+    const double cylinder = std::max(0.0, m.vehicle.hull.length - m.vehicle.hull.diameter);
+    const int n = std::max(1, static_cast<int>(std::ceil(cylinder / (2.0 * m.vehicle.hull.diameter))));
+    for (int i = 0; i < n; ++i) {
+      hull_segments.push_back(std::make_unique<btCapsuleShapeX>(radius, cylinder / n));
+      btTransform X;
+      X.setIdentity();
+      X.setOrigin(to_bt(m.vehicle.hull.center_B + Vec3(-0.5 * cylinder + (i + 0.5) * cylinder / n, 0, 0)));
+      hull_shape.addChildShape(X, hull_segments.back().get());
+    }
 
     btRigidBody::btRigidBodyConstructionInfo info(m.bullet_mass, nullptr, &hull_shape,
                                                   to_bt(m.bullet_inertia));
