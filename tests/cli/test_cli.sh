@@ -74,5 +74,36 @@ expect_error "bad mode" "--mode" \
 [ ! -e "$tmp/never.csv" ] && [ -z "$(ls "$tmp" | grep -F never.csv.tmp)" ]
 check "failed runs leave no output behind" $?
 
+# --- validate and run on the shipped scenarios
+"$bin" validate "$root/scenarios/paper-2d.yaml" > "$tmp/val.txt"
+check "validate the paper scenario" $?
+grep -q "station mesh .*2688 triangles" "$tmp/val.txt" && grep -q "actions       surge, lat_rear, lat_front" "$tmp/val.txt"
+check "validate summarises the station and the actions" $?
+for s in paper-2d-anderlini pyramid-3d currents-gauss-markov custom-mesh; do
+  "$bin" validate "$root/scenarios/$s.yaml" > /dev/null
+  check "validate $s" $?
+done
+"$bin" run "$root/scenarios/paper-2d.yaml" --episodes 3 --seed 4 --out "$tmp/run" > "$tmp/run.txt" 2> "$tmp/run_err.txt"
+check "run the baseline" $?
+[ -f "$tmp/run/summary.json" ] && [ -f "$tmp/run/events.csv" ] && [ "$(ls "$tmp/run/episodes" | wc -l)" -eq 3 ]
+check "run writes summary, events and one trajectory per episode" $?
+grep -q '"success_rate"' "$tmp/run/summary.json" && grep -q "^docked" "$tmp/run.txt" && grep -q "ETA" "$tmp/run_err.txt"
+check "run prints the table and progress with an ETA" $?
+head -1 "$tmp/run/events.csv" | grep -qx 'episode,t,event,x,y,z,nx,ny,nz,impulse'
+check "events header" $?
+head -1 "$tmp/run/episodes/episode_000.csv" | grep -q ',cmd_surge,cmd_lat_rear,cmd_lat_front,nose_x,nose_y,nose_z,reward,r_distance,r_thrust,r_align_y,r_align_yaw,r_goal,r_violation$'
+check "run trajectory columns" $?
+"$bin" run "$root/scenarios/paper-2d.yaml" --episodes 3 --seed 4 --out "$tmp/run2" > /dev/null 2>&1
+cmp -s "$tmp/run/episodes/episode_002.csv" "$tmp/run2/episodes/episode_002.csv" && cmp -s "$tmp/run/summary.json" "$tmp/run2/summary.json"
+check "same seed gives byte-identical runs" $?
+"$bin" simulate "$root/scenarios/paper-2d.yaml" --actions "$demo" --out "$tmp/scen_traj.csv" > /dev/null
+check "simulate accepts a scenario" $?
+expect_error "validate a missing file" "nope.yaml: cannot open file" "$bin" validate "$tmp/nope.yaml"
+expect_error "run with an unknown controller" "unknown controller" "$bin" run "$root/scenarios/paper-2d.yaml" --controller pid3000 --out "$tmp/never"
+expect_error "run with zero episodes" "--episodes must be >= 1" "$bin" run "$root/scenarios/paper-2d.yaml" --episodes 0 --out "$tmp/never"
+sed -e 's/  max_steps: 150 .*/  max_steps: -3/' -e "s|\.\./assets|$root/assets|" "$root/scenarios/paper-2d.yaml" > "$tmp/bad_scenario.yaml"
+expect_error "bad scenario value" "bad_scenario.yaml:11:14: time.max_steps: out of range (got -3, expected >= 1)" \
+  "$bin" validate "$tmp/bad_scenario.yaml"
+
 echo "cli: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]
