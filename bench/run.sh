@@ -18,6 +18,7 @@ mkdir -p "$out"
   echo "compiler: $(c++ --version | head -1)"
   echo "flags: -O3 -march=native (release preset)"
   echo "date: $(date -u +%Y-%m-%d)"
+  echo "load average at start: $(cut -d" " -f1-3 /proc/loadavg)"
 } > "$out/machine.txt"
 for prog in "$build"/bench/docksim_bench_*; do
   name=$(basename "$prog")
