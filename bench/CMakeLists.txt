@@ -11,3 +11,13 @@ endif()
 add_executable(docksim_bench_env env_bench.cpp)
 target_compile_definitions(docksim_bench_env PRIVATE DOCKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(docksim_bench_env PRIVATE docksim benchmark::benchmark)
+
+# Renderer: one 1280x720 snapshot with context creation, and per frame of a 100-frame sequence.
+add_executable(docksim_bench_render render_bench.cpp)
+target_compile_definitions(docksim_bench_render PRIVATE DOCKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(docksim_bench_render PRIVATE docksim_scene benchmark::benchmark)
+
+# Sensing: rays/s of a 64-beam sonar scan and the cost per environment step with and without it.
+add_executable(docksim_bench_sensing sensing_bench.cpp)
+target_compile_definitions(docksim_bench_sensing PRIVATE DOCKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(docksim_bench_sensing PRIVATE docksim benchmark::benchmark)

@@ -21,9 +21,14 @@ add_library(docksim
   src/station/station.cpp
   src/scenario/scenario_yaml.cpp
   src/scenario/scenario_checks.cpp
+  src/scenario/map_yaml.cpp
+  src/scenario/map_geometry.cpp
+  src/scenario/scenario_map.cpp
+  src/vehicle/sensor_yaml.cpp
   src/task/reward.cpp
   src/task/spawn.cpp
   src/task/env.cpp
+  src/task/env_sensors.cpp
   src/task/vec_env.cpp
 )
 target_include_directories(docksim PUBLIC include PRIVATE src)
@@ -34,5 +39,8 @@ target_link_libraries(docksim
 # Modules with their own libraries (each wraps one third-party library).
 add_subdirectory(src/render)    # OSMesa off-screen renderer: docksim_render
 add_subdirectory(src/sensing)   # OctoMap occupancy maps and sonar: docksim_sensing
+# The environment's sonar observation and the scenario's map use docksim_sensing (OctoMap stays
+# inside it). Both libraries are static and need each other (see src/sensing/CMakeLists.txt).
+target_link_libraries(docksim PRIVATE docksim_sensing)
 find_package(Threads REQUIRED)
 target_link_libraries(docksim PUBLIC Threads::Threads)

@@ -41,6 +41,14 @@ add_test(NAME cli_tests
   COMMAND ${CMAKE_COMMAND} -E env DOCKSIM=$<TARGET_FILE:docksim_cli>
           bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_tests PROPERTIES LABELS cli)
+add_test(NAME cli_render_tests
+  COMMAND ${CMAKE_COMMAND} -E env DOCKSIM=$<TARGET_FILE:docksim_cli>
+          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_render_cli.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_render_tests PROPERTIES LABELS cli)
+add_test(NAME map_cli_tests
+  COMMAND ${CMAKE_COMMAND} -E env DOCKSIM=$<TARGET_FILE:docksim_cli>
+          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_map_cli.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(map_cli_tests PROPERTIES LABELS cli)
 
 # Golden hashes hold for the -O3 -march=native release flavour only (see test_determinism.cpp).
 if(DOCKSIM_NATIVE AND CMAKE_BUILD_TYPE STREQUAL "Release")

@@ -5,8 +5,10 @@ add_executable(docksim_render_tests
   test_render_camera.cpp
   test_render_image.cpp
   test_render_samples.cpp
+  test_scene_builder.cpp
 )
 target_compile_definitions(docksim_render_tests PRIVATE
-  DOCKSIM_RENDER_SAMPLE_DIR="${CMAKE_CURRENT_BINARY_DIR}/samples")
-target_link_libraries(docksim_render_tests PRIVATE docksim_render GTest::gtest_main)
+  DOCKSIM_RENDER_SAMPLE_DIR="${CMAKE_CURRENT_BINARY_DIR}/samples"
+  DOCKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(docksim_render_tests PRIVATE docksim_render docksim_scene GTest::gtest_main)
 gtest_discover_tests(docksim_render_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)

@@ -7,8 +7,6 @@
 namespace docksim::render_test {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 // Catmull-Rom through the waypoints (ends clamped), `per` samples per segment.
 std::vector<Eigen::Vector3d> spline(const std::vector<Eigen::Vector3d>& w, int per) {
   std::vector<Eigen::Vector3d> out;
@@ -44,64 +42,9 @@ std::vector<std::vector<Eigen::Vector3d>> waypoints() {
 
 }  // namespace
 
-RenderMesh make_box(const Eigen::Vector3d& c, const Eigen::Vector3d& h,
-                    const Eigen::Vector4f& rgba) {
-  RenderMesh m;
-  m.rgba = rgba;
-  for (int i = 0; i < 8; ++i)
-    m.vertices.push_back(c + Eigen::Vector3d((i & 1) ? h.x() : -h.x(), (i & 2) ? h.y() : -h.y(),
-                                             (i & 4) ? h.z() : -h.z()));
-  const int quads[6][4] = {{0, 1, 3, 2}, {4, 6, 7, 5}, {0, 4, 5, 1},
-                           {2, 3, 7, 6}, {0, 2, 6, 4}, {1, 5, 7, 3}};
-  for (const auto& q : quads) {
-    m.triangles.emplace_back(q[0], q[1], q[2]);
-    m.triangles.emplace_back(q[0], q[2], q[3]);
-  }
-  return m;
-}
-
 RenderMesh make_revolution(const std::vector<Eigen::Vector2d>& profile, int sides,
                            const Eigen::Isometry3d& X_WS, const Eigen::Vector4f& rgba) {
-  RenderMesh m;
-  m.rgba = rgba;
-  std::vector<std::vector<int>> rings;
-  for (const auto& p : profile) {
-    std::vector<int> ring;
-    const int n = p.y() > 0 ? sides : 1;
-    for (int k = 0; k < n; ++k) {
-      const double a = 2 * kPi * k / sides;
-      ring.push_back(int(m.vertices.size()));
-      m.vertices.push_back(X_WS * Eigen::Vector3d(p.x(), p.y() * std::cos(a), p.y() * std::sin(a)));
-    }
-    rings.push_back(ring);
-  }
-  for (std::size_t i = 0; i + 1 < rings.size(); ++i) {
-    const auto &a = rings[i], &b = rings[i + 1];
-    for (int k = 0; k < sides; ++k) {
-      const int k1 = (k + 1) % sides;
-      if (a.size() == 1)
-        m.triangles.emplace_back(a[0], b[k1], b[k]);
-      else if (b.size() == 1)
-        m.triangles.emplace_back(a[k], a[k1], b[0]);
-      else {
-        m.triangles.emplace_back(a[k], a[k1], b[k1]);
-        m.triangles.emplace_back(a[k], b[k1], b[k]);
-      }
-    }
-  }
-  return m;
-}
-
-RenderMesh make_docking_pyramid(const Eigen::Vector3d& apex, double depth, double half_y,
-                                double half_z, const Eigen::Vector4f& rgba) {
-  RenderMesh m;
-  m.rgba = rgba;
-  const double wy = depth * std::tan(half_y), wz = depth * std::tan(half_z);
-  m.vertices = {apex, apex + Eigen::Vector3d(-depth, -wy, -wz),
-                apex + Eigen::Vector3d(-depth, wy, -wz), apex + Eigen::Vector3d(-depth, wy, wz),
-                apex + Eigen::Vector3d(-depth, -wy, wz)};
-  m.triangles = {{0, 1, 2}, {0, 2, 3}, {0, 3, 4}, {0, 4, 1}, {1, 3, 2}, {1, 4, 3}};
-  return m;
+  return docksim::make_revolution(profile, sides, X_WS.linear(), X_WS.translation(), rgba);
 }
 
 RenderScene docking_scene(const Eigen::Isometry3d& X_WB) {

@@ -8,6 +8,7 @@
 #include "baseline/los_pid.h"
 #include "commands.h"
 #include "docksim/error.h"
+#include "docksim/scene_builder.h"
 #include "progress.h"
 #include "rollout.h"
 #include "run_writer.h"
@@ -22,6 +23,7 @@ struct RunOptions {
   int episodes = 10;
   std::optional<std::uint64_t> seed;
   std::string out;
+  bool snapshots = false;
 };
 
 std::unique_ptr<agents::Controller> make_controller(const std::string& name, const DockingEnv& env) {
@@ -76,6 +78,10 @@ int run(const RunOptions& o) {
   const auto abs = std::filesystem::absolute(writer.dir()).lexically_normal().string();
   std::printf("\nwrote %s/summary.json, %s/events.csv and %d trajectories in %s/episodes/\n", abs.c_str(), abs.c_str(),
               o.episodes, abs.c_str());
+  if (o.snapshots) {  // top views of every episode and the overview, from the files just written
+    const auto files = write_snapshots(*scenario, read_run(list_run(writer.dir()), *scenario), abs + "/snapshots");
+    std::printf("wrote %zu pictures in %s/snapshots/\n", files.size(), abs.c_str());
+  }
   return 0;
 }
 
@@ -89,6 +95,7 @@ Action add_run(CLI::App& app) {
   app.add_option("--episodes", o->episodes, "Number of episodes")->capture_default_str();
   app.add_option("--seed", o->seed, "Seed of the episode sequence (default: the scenario's seed)");
   app.add_option("--out", o->out, "Run directory (default: the scenario's outputs.dir)");
+  app.add_flag("--snapshots", o->snapshots, "Also draw DIR/snapshots/episode_NNN.png (top view) and overview.png");
   return [o] { return run(*o); };
 }
 

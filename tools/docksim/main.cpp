@@ -23,6 +23,12 @@ int main(int argc, char** argv) {
   actions[run] = docksim::cli::add_run(*run);
   auto* validate = app.add_subcommand("validate", "Check a scenario file and summarise it");
   actions[validate] = docksim::cli::add_validate(*validate);
+  auto* map_cmd = app.add_subcommand("map", "Build a scenario's occupancy map and write it as an OctoMap .bt file");
+  actions[map_cmd] = docksim::cli::add_map(*map_cmd);
+  auto* render = app.add_subcommand("render", "Draw a scenario and trajectories off screen to a PNG file");
+  actions[render] = docksim::cli::add_render(*render);
+  auto* report = app.add_subcommand("report", "Write a Markdown report of a run directory with its figures");
+  actions[report] = docksim::cli::add_report(*report);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -22,6 +22,8 @@ void RunWriter::begin_episode(const DockingEnv& env, int index) {
   for (const auto& name : env.action_space().names) cols.push_back("cmd_" + name);
   for (const char* c : {"nose_x", "nose_y", "nose_z", "reward"}) cols.push_back(c);
   for (const auto& term : reward_terms(env.scenario().task.reward, env.model().sim.mode)) cols.push_back(term.name);
+  for (const SensorDef& d : env.scenario().sensors)  // held ranges [m], max_range = no return
+    for (int b = 0; b < d.sonar.beams; ++b) cols.push_back("range_" + d.name + "_" + beam_index_text(b, d.sonar.beams));
   write_csv_header(episode_file_->out(), cols);
 }
 
@@ -33,6 +35,8 @@ void RunWriter::record(const DockingEnv& env, const StepResult& r, std::span<con
   out << ',' << format_double(nose.x()) << ',' << format_double(nose.y()) << ',' << format_double(nose.z()) << ','
       << format_double(r.reward);
   for (const auto& term : r.info.reward_terms) out << ',' << format_double(term.value);
+  for (std::size_t k = 0; k < env.sensor_count(); ++k)
+    for (double range : env.sonar_scan(k).ranges) out << ',' << format_double(range);
   out << '\n';
   for (const ContactEvent& c : env.state().contact_events)
     event_rows_.push_back(fmt::format("{},{},contact,{},{},{},{},{},{},{}", episode_, format_double(c.t),

@@ -6,8 +6,17 @@
 // frame S, angles relative to S, body velocities (SNAME), actuated rotor speeds / max_rpm:
 //   planar: [x, y, psi, u, v, r, n_1..n_k]
 //   6 DOF:  [x, y, z, phi, theta, psi, u, v, w, p, q, r, n_1..n_k]
+// then, with task.observe_sonar, every sensor's ranges (scenario().sensors in order, beam 0
+// first), normalised by its max_range: sonar0_beam00.. in [0, 1] (1 = no return).
 // Every value is clipped to the declared bounds (positions to the workspace widened by 2 m,
 // angles to [-pi, pi], speeds to +-5 m/s, rates to +-5 rad/s, rotor speeds to [-1, 1]).
+// Sensors (when the scenario has any, observed or not) scan by ray casting in the scenario's
+// occupancy map, built once per loaded scenario and shared by every environment made from it.
+// They sample and hold: sensor k scans at the first observation at or after each of its sample
+// times j / update_rate_hz (j = 0, 1, ...; observations come every control step, so a sensor
+// faster than the control rate scans at every step, a slower one holds its ranges between
+// scans). Range noise comes from a stream seeded per episode from the episode's seed (reset:
+// the seed drawn for the episode; reset_to: current_seed), so a seed fixes the noisy ranges.
 // Action: one value per actuated thruster (task.actuated, default all), in [-1, 1]; values
 // outside are clipped, non-finite values throw std::invalid_argument.
 // terminated: docked, left the workspace, contact (if task.terminate_on_collision), diverged.
@@ -49,6 +58,16 @@ struct StepInfo {
   std::vector<RewardTerm> reward_terms;  // this step's components (sum = reward)
 };
 
+// A sensor's latest scan (held until its next one).
+struct SonarScan {
+  double t = -1.0;                // [s] time of the scan (-1: none yet)
+  Vec3 p_W = Vec3::Zero();        // [m] body origin at the scan, world (NED)
+  Quat q_WB = Quat::Identity();   // body attitude at the scan
+  std::vector<double> ranges;     // [m] one per beam; max_range means no return
+};
+
+class EnvSensors;  // engine/src/task/env_sensors.h
+
 struct StepResult {
   std::vector<float> obs;
   double reward = 0.0;
@@ -59,7 +78,11 @@ struct StepResult {
 
 class DockingEnv {
  public:
+  // Builds (or takes from the scenario's cache) the occupancy map if the scenario has sensors.
   explicit DockingEnv(std::shared_ptr<const ScenarioDef> scenario);
+  ~DockingEnv();
+  DockingEnv(DockingEnv&&) noexcept;
+  DockingEnv& operator=(DockingEnv&&) noexcept;
 
   const Box& observation_space() const { return obs_space_; }
   const Box& action_space() const { return act_space_; }
@@ -79,6 +102,11 @@ class DockingEnv {
   // Nose position relative to the goal in the station frame, and yaw/pitch relative to S.
   Vec3 nose_rel_S() const;
 
+  // Range sensors, scenario().sensors in order (none: sensor_count() == 0).
+  std::size_t sensor_count() const;
+  const Sonar& sonar(std::size_t k) const;
+  const SonarScan& sonar_scan(std::size_t k) const;
+
  private:
   StepResult observe(double reward, bool terminated, bool truncated);
   StepResult start(const Vec3& p_S, double yaw_S, std::uint64_t current_seed);
@@ -95,6 +123,7 @@ class DockingEnv {
   std::vector<double> n_norm_, thrust_act_;
   StepInfo info_;
   int contacts_ = 0;
+  std::unique_ptr<EnvSensors> sensors_;  // null without sensors
 };
 
 // Draws a start (body origin in S, yaw in S) from the task's spawn distribution.

@@ -10,6 +10,8 @@
 
 #include "docksim/current.h"
 #include "docksim/model.h"
+#include "docksim/occupancy_map.h"
+#include "docksim/sensor_def.h"
 #include "docksim/station.h"
 #include "docksim/task.h"
 #include "docksim/vehicle.h"
@@ -19,6 +21,10 @@ namespace docksim {
 struct OutputsDef {
   std::string dir;                  // default run directory (relative to the working directory)
 };
+
+// Occupancy maps built from scenarios (engine/src/scenario/scenario_map.cpp).
+class MapCache;
+std::shared_ptr<MapCache> make_map_cache();
 
 struct ScenarioDef {
   std::string file;                 // absolute path of the scenario file
@@ -34,6 +40,18 @@ struct ScenarioDef {
   TaskDef task;
   OutputsDef outputs;
   std::vector<std::string> warnings;  // non-fatal findings (vehicle, geometry)
+
+  // Sensing (scenarios/README.md, "Occupancy map and sonar").
+  MapSceneDef map_scene;            // what the occupancy map holds, world frame: the station mesh
+                                    // (always), seabed, obstacles; bounds and resolution resolved
+  std::vector<TriangleMesh> obstacle_meshes_W;  // map.obstacles as triangle meshes, world frame
+                                    // (boxes and cylinders triangulated), in the file's order
+  std::optional<TriangleMesh> seabed_mesh_W;  // the seabed as a collision mesh, world frame (a
+                                    // flat seabed: a rectangle 100 m beyond the map bounds)
+  bool map_collisions = true;       // map.collisions: obstacles and seabed are static collision bodies
+  std::vector<SensorDef> sensors;   // the vehicle file's sensors, then the scenario's; a scenario
+                                    // sensor named like a vehicle sensor replaces it in place
+  std::shared_ptr<MapCache> map_cache = make_map_cache();  // shared by copies: see scenario_map
 };
 
 // Reads and checks a scenario file, the vehicle it names and the station mesh (loaded to check
@@ -44,7 +62,15 @@ ScenarioDef load_scenario(const std::string& path);
 // vehicle file. Throws LoadError if it cannot be read.
 bool is_scenario_file(const std::string& path);
 
-// The Model a scenario compiles to.
+// The Model a scenario compiles to. Its static collision meshes are the station mesh (if
+// station.collisions), then the obstacles and the seabed (if map.collisions).
 std::shared_ptr<const Model> compile_scenario(const ScenarioDef& s);
+
+// The occupancy map of s.map_scene. Built on the first call (0.05-1 s for the shipped scenarios)
+// and kept in s.map_cache, which every copy of s shares: all environments made from one loaded
+// scenario use one map, built once, never inside a step. Thread-safe (a second caller waits for
+// the build). The cache is keyed by the content of map_scene, so a copy whose map_scene was
+// edited gets its own map. Throws std::invalid_argument or LoadError (OccupancyMap's checks).
+OccupancyMap scenario_map(const ScenarioDef& s);
 
 }  // namespace docksim

@@ -59,6 +59,16 @@ struct SonarDef {
 };
 
 SonarDef default_sonar_def();
+// Checks def like the Sonar constructor does (same exceptions and messages).
+void validate_sonar_def(const SonarDef& def);
+// Beam i's fan angle a_i or e_i [rad] (0 for the altimeter) and unit direction in the body
+// frame, as a Sonar of this def has them; no map needed (e.g. to draw rays from logged ranges).
+// Checks def first.
+struct SonarBeams {
+  std::vector<double> angles;
+  std::vector<Eigen::Vector3d> directions_B;
+};
+SonarBeams sonar_beams(const SonarDef& def);
 // "multibeam_fan", "forward_looking", "altimeter" (and back; nullopt for anything else).
 const char* to_string(SonarDef::Type type);
 std::optional<SonarDef::Type> sonar_type_from_string(const std::string& name);

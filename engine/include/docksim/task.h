@@ -48,6 +48,8 @@ struct TaskDef {
   Vec3 workspace_max_S = Vec3(9, 9, INFINITY);    //     6 DOF needs finite z bounds)
   SpawnDef spawn;
   bool terminate_on_collision = false;       // end the episode at the first contact
+  bool observe_sonar = false;                // append every sensor's normalised ranges to the
+                                             // observation (env.h); needs sensors
   RewardDef reward;
 };
 

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "docksim/sensor_def.h"
 #include "docksim/types.h"
 
 namespace docksim {
@@ -74,6 +75,7 @@ struct VehicleDef {
   std::vector<ThrusterDef> thrusters;
   HullDef hull;
   Vec3 nose_B = Vec3::Zero();              // nose tip in the body frame [m]
+  std::vector<SensorDef> sensors;          // range sensors mounted on the body (may be empty)
 };
 
 // Mass of the rigid body about the body origin (Fossen 2011, eq. 3.44):

@@ -12,6 +12,7 @@ add_library(docksim_render STATIC
   png_io.cpp
   renderer.cpp
   scene_draw.cpp
+  shapes.cpp
 )
 target_include_directories(docksim_render
   PUBLIC ${PROJECT_SOURCE_DIR}/engine/include
@@ -19,3 +20,14 @@ target_include_directories(docksim_render
 target_link_libraries(docksim_render
   PUBLIC Eigen3::Eigen docksim_flags
   PRIVATE PkgConfig::OSMESA PNG::PNG)
+
+# docksim_scene: figures of a scenario and its trajectories (CSV files, run directories) as
+# RenderScenes, and the snapshot writer. Reads scenarios through libdocksim; no GL here.
+add_library(docksim_scene STATIC
+  scene_builder.cpp
+  snapshots.cpp
+  trajectory_data.cpp
+)
+target_link_libraries(docksim_scene
+  PUBLIC docksim docksim_render
+  PRIVATE fmt::fmt nlohmann_json::nlohmann_json)

@@ -1,6 +1,7 @@
-// Checks of a scenario's geometry that need several sections at once: the station mesh loads
-// and is sane, the workspace is not degenerate, spawns lie inside the workspace and clear of
-// the station, the goal is inside the workspace.
+// Checks of a scenario's geometry that need several sections at once: the workspace is not
+// degenerate, spawns lie inside the workspace and clear of the station and of colliding
+// obstacles and seabed, the goal is inside the workspace, and a sonar observation has sensors
+// to observe. (The station mesh is loaded, and checked by load_mesh, before.)
 #include <cmath>
 
 #include <fmt/format.h>
@@ -8,6 +9,7 @@
 #include "docksim/random.h"
 #include "docksim/scenario.h"
 #include "io/yaml_reader.h"
+#include "scenario/scenario_internal.h"
 
 namespace docksim {
 
@@ -52,8 +54,6 @@ std::string fmt_vec(const Vec3& v) { return fmt::format("({:.3g}, {:.3g}, {:.3g}
 void check_scenario_geometry(ScenarioDef& s, const YamlNode& root) {
   const Mode mode = s.sim.mode;
   const StationFrame frame = station_frame(s.station);
-  // Station mesh: loads (load_mesh names the file, line and key of every problem).
-  if (s.station.mesh) s.station_mesh_W = load_mesh(mesh_in_world(s.station));
 
   auto task = root.find("task");
   auto where = [&](const std::string& key) -> YamlNode {
@@ -83,6 +83,17 @@ void check_scenario_geometry(ScenarioDef& s, const YamlNode& root) {
   Eigen::AlignedBox3d station_box_S;
   if (s.station_mesh_W)
     for (const auto& p : s.station_mesh_W->vertices) station_box_S.extend(frame.to_station(p));
+  std::vector<std::pair<std::string, Eigen::AlignedBox3d>> obstacle_boxes_S;  // colliding map geometry, in S
+  if (s.map_collisions) {
+    auto add = [&](const std::string& name, const TriangleMesh& m) {
+      Eigen::AlignedBox3d b;
+      for (const auto& p : m.vertices) b.extend(frame.to_station(p));
+      obstacle_boxes_S.emplace_back(name, b);
+    };
+    for (std::size_t i = 0; i < s.obstacle_meshes_W.size(); ++i)
+      add(fmt::format("obstacle map.obstacles[{}]", i), s.obstacle_meshes_W[i]);
+    if (s.seabed_mesh_W) add("the seabed", *s.seabed_mesh_W);
+  }
   YamlNode spawn_node = where("spawn");
   for (const Vec3& p : spawn_samples(t.spawn, mode)) {
     Vec3 to_goal = s.station.docking.goal_S - p;
@@ -104,7 +115,22 @@ void check_scenario_geometry(ScenarioDef& s, const YamlNode& root) {
                                     "bounds; expected at least {:.2f} m, half the hull length plus its radius)",
                                     fmt_vec(p), d, reach));
     }
+    // Obstacles: the real distance (in planar mode the body keeps its start depth).
+    Vec3 q = p;
+    if (mode == Mode::kPlanar) q.z() = t.spawn.type == SpawnType::kFixed ? p.z() : s.station.docking.goal_S.z();
+    for (const auto& [name, box] : obstacle_boxes_S) {
+      const double d = box.exteriorDistance(q);
+      if (d < reach)
+        spawn_node.fail(fmt::format("the spawn region overlaps {} (got a start at {}, {:.2f} m from its bounds; expected "
+                                    "at least {:.2f} m, half the hull length plus its radius)",
+                                    name, fmt_vec(q), d, reach));
+    }
   }
+
+  // A sonar observation needs sensors.
+  if (t.observe_sonar && s.sensors.empty())
+    where("observe_sonar").fail("observe_sonar is true but no sensors are defined (expected a `sensors` list in the "
+                                "scenario or the vehicle file)");
 }
 
 }  // namespace docksim

@@ -9,10 +9,20 @@
 #include "docksim/kinematics.h"
 #include "docksim/scenario.h"
 #include "io/yaml_reader.h"
+#include "scenario/scenario_internal.h"
+#include "vehicle/sensor_yaml.h"
 
 namespace docksim {
 
 namespace fs = std::filesystem;
+
+double read_angle(const YamlNode& parent, const std::string& key, double fallback) {
+  const bool rad = parent.has(key), deg = parent.has(key + "_deg");
+  if (rad && deg) parent[key + "_deg"].fail(fmt::format("give either {} [rad] or {}_deg [deg], not both", key, key));
+  if (rad) return parent[key].as_double();
+  if (deg) return parent[key + "_deg"].as_double() * std::numbers::pi / 180.0;
+  return fallback;
+}
 
 namespace {
 
@@ -24,15 +34,6 @@ std::string resolve(const YamlNode& n, const fs::path& base_dir) {
   fs::path p(rel);
   if (p.is_relative()) p = base_dir / p;
   return p.lexically_normal().string();
-}
-
-// An angle given as `key` [rad] or `key_deg` [deg] (not both).
-double read_angle(const YamlNode& parent, const std::string& key, double fallback) {
-  const bool rad = parent.has(key), deg = parent.has(key + "_deg");
-  if (rad && deg) parent[key + "_deg"].fail(fmt::format("give either {} [rad] or {}_deg [deg], not both", key, key));
-  if (rad) return parent[key].as_double();
-  if (deg) return parent[key + "_deg"].as_double() * std::numbers::pi / 180.0;
-  return fallback;
 }
 
 struct Pose {
@@ -94,28 +95,6 @@ CurrentDef read_current(const YamlNode& n) {
   return c;
 }
 
-MeshDef read_mesh(const YamlNode& n, const fs::path& dir) {
-  n.check_keys({"file", "scale", "units", "y_up", "pose"});
-  MeshDef m;
-  m.path = resolve(n["file"], dir);
-  m.scale = n.has("scale") ? n["scale"].as_double(0, kInf, true) : 1.0;
-  const std::string units = n.get_string("units", "m");
-  auto u = mesh_units_from_string(units);
-  if (!u) n["units"].fail(fmt::format("unknown unit (got '{}', expected m, cm or mm)", units));
-  m.units = *u;
-  m.y_up = n.get_bool("y_up", false);
-  if (auto pose = n.find("pose")) {
-    Pose p = read_pose(*pose);
-    m.position_W = p.position;  // relative to the station frame until mesh_in_world()
-    m.roll = p.roll;
-    m.pitch = p.pitch;
-    m.yaw = p.yaw;
-  }
-  m.where = n.where();
-  m.key_path = n.key_path();
-  return m;
-}
-
 DockingDef read_docking(const YamlNode& n) {
   n.check_keys({"goal", "region", "success"});
   DockingDef d;
@@ -148,7 +127,7 @@ StationDef read_station(const YamlNode& n, const fs::path& dir) {
     s.pitch = p.pitch;
     s.yaw = p.yaw;
   }
-  if (auto m = n.find("mesh")) s.mesh = read_mesh(*m, dir);
+  if (auto m = n.find("mesh")) s.mesh = read_mesh_def(*m, dir);
   s.collisions = n.get_bool("collisions", true);
   if (auto d = n.find("docking")) s.docking = read_docking(*d);
   return s;
@@ -207,7 +186,7 @@ SpawnDef read_spawn(const YamlNode& n) {
 }
 
 TaskDef read_task(const YamlNode& n, const VehicleDef& v) {
-  n.check_keys({"actuated", "workspace", "spawn", "terminate_on_collision", "reward"});
+  n.check_keys({"actuated", "workspace", "spawn", "terminate_on_collision", "observe_sonar", "reward"});
   TaskDef t;
   if (auto a = n.find("actuated")) {
     if (!a->is_sequence() || a->size() == 0) a->fail("expected a non-empty list of thruster names");
@@ -238,20 +217,42 @@ TaskDef read_task(const YamlNode& n, const VehicleDef& v) {
   }
   if (auto s = n.find("spawn")) t.spawn = read_spawn(*s);
   t.terminate_on_collision = n.get_bool("terminate_on_collision", false);
+  t.observe_sonar = n.get_bool("observe_sonar", false);
   if (auto r = n.find("reward")) t.reward = read_reward(*r);
   return t;
 }
 
 }  // namespace
 
-void check_scenario_geometry(ScenarioDef& s, const YamlNode& root);  // scenario_checks.cpp
+MeshDef read_mesh_def(const YamlNode& n, const fs::path& dir) {
+  n.check_keys({"file", "scale", "units", "y_up", "pose"});
+  MeshDef m;
+  m.path = resolve(n["file"], dir);
+  m.scale = n.has("scale") ? n["scale"].as_double(0, kInf, true) : 1.0;
+  const std::string units = n.get_string("units", "m");
+  auto u = mesh_units_from_string(units);
+  if (!u) n["units"].fail(fmt::format("unknown unit (got '{}', expected m, cm or mm)", units));
+  m.units = *u;
+  m.y_up = n.get_bool("y_up", false);
+  if (auto pose = n.find("pose")) {
+    Pose p = read_pose(*pose);
+    m.position_W = p.position;  // relative to the station frame until mesh_in_world()
+    m.roll = p.roll;
+    m.pitch = p.pitch;
+    m.yaw = p.yaw;
+  }
+  m.where = n.where();
+  m.key_path = n.key_path();
+  return m;
+}
+
 
 bool is_scenario_file(const std::string& path) { return YamlNode::load_file(path).has("vehicle"); }
 
 ScenarioDef load_scenario(const std::string& path) {
   YamlNode root = YamlNode::load_file(path);
   root.check_keys({"name", "description", "mode", "seed", "time", "water", "current", "vehicle", "station", "task",
-                   "outputs"});
+                   "outputs", "map", "sensors"});
   const fs::path file = fs::absolute(path).lexically_normal();
   const fs::path dir = file.parent_path();
   ScenarioDef s;
@@ -302,6 +303,12 @@ ScenarioDef load_scenario(const std::string& path) {
     s.outputs.dir = o->get_string("dir", "");
   }
   if (s.outputs.dir.empty()) s.outputs.dir = "runs/" + s.name;
+  // Sensors: the vehicle's, then the scenario's (same name: the scenario's replaces it).
+  s.sensors = s.vehicle.sensors;
+  if (auto sensors = root.find("sensors")) read_sensors(*sensors, /*uuv=*/false, s.sensors);
+  // Station mesh (load_mesh names the file, line and key of every problem), then the map.
+  if (s.station.mesh) s.station_mesh_W = load_mesh(mesh_in_world(s.station));
+  read_map_section(s, root, dir);
   check_scenario_geometry(s, root);
   return s;
 }
@@ -309,6 +316,10 @@ ScenarioDef load_scenario(const std::string& path) {
 std::shared_ptr<const Model> compile_scenario(const ScenarioDef& s) {
   std::vector<TriangleMesh> meshes;
   if (s.station_mesh_W && s.station.collisions) meshes.push_back(*s.station_mesh_W);
+  if (s.map_collisions) {
+    for (const TriangleMesh& m : s.obstacle_meshes_W) meshes.push_back(m);
+    if (s.seabed_mesh_W) meshes.push_back(*s.seabed_mesh_W);
+  }
   return compile_model(s.vehicle, s.current, s.sim, s.station, std::move(meshes));
 }
 

@@ -1,5 +1,8 @@
 # docksim_sensing: occupancy maps (OctoMap) and sonar. The only code in docksim that includes
-# OctoMap headers; its public headers (docksim/occupancy_map.h, docksim/sonar.h) use Eigen only.
+# OctoMap headers; its public headers (docksim/occupancy_map.h, docksim/sonar.h,
+# docksim/sonar_rays.h) use Eigen only. libdocksim links it privately (the environment's sonar
+# observation) and it links libdocksim (errors, meshes, random numbers): a cycle of two static
+# libraries, which CMake resolves by repeating them on the link line.
 find_package(octomap REQUIRED)
 
 add_library(docksim_sensing STATIC
@@ -10,6 +13,7 @@ add_library(docksim_sensing STATIC
   occupancy_map.cpp
   ray_cast.cpp
   sonar.cpp
+  sonar_rays.cpp
 )
 target_include_directories(docksim_sensing PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(docksim_sensing PUBLIC docksim PRIVATE ${OCTOMAP_LIBRARIES})

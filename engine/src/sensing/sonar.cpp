@@ -36,7 +36,9 @@ constexpr double kTwoPi = 2.0 * std::numbers::pi;
 // fov within this of 2 pi counts as a full circle (2 * M_PI computed in any order passes).
 constexpr double kFullCircleTolerance = 1e-9;
 
-void validate(const SonarDef& def) {
+}  // namespace
+
+void validate_sonar_def(const SonarDef& def) {
   using sensing::number_text;
   auto fail = [&](const std::string& key, const std::string& problem) {
     sensing::throw_input_error(def.where, def.key_path + "." + key, problem);
@@ -65,6 +67,8 @@ void validate(const SonarDef& def) {
   positive("update_rate_hz", def.update_rate_hz);
 }
 
+namespace {
+
 // Fan angle of beam i: evenly over [-fov/2, fov/2], ends included; a full circle from -pi.
 double fan_angle(const SonarDef& def, int i) {
   if (def.beams == 1) return 0.0;
@@ -74,30 +78,38 @@ double fan_angle(const SonarDef& def, int i) {
 
 }  // namespace
 
-Sonar::Sonar(SonarDef def, const OccupancyMap& map) : def_(std::move(def)), map_(map) {
-  validate(def_);
-  const Eigen::Matrix3d R_BS = quat_from_euler(def_.roll, def_.pitch, def_.yaw).toRotationMatrix();
-  angles_.resize(static_cast<std::size_t>(def_.beams));
-  directions_B_.resize(static_cast<std::size_t>(def_.beams));
-  for (int i = 0; i < def_.beams; ++i) {
+SonarBeams sonar_beams(const SonarDef& def) {
+  validate_sonar_def(def);
+  const Eigen::Matrix3d R_BS = quat_from_euler(def.roll, def.pitch, def.yaw).toRotationMatrix();
+  SonarBeams out;
+  out.angles.resize(static_cast<std::size_t>(def.beams));
+  out.directions_B.resize(static_cast<std::size_t>(def.beams));
+  for (int i = 0; i < def.beams; ++i) {
     Eigen::Vector3d d_S;
     double angle = 0.0;
-    switch (def_.type) {
+    switch (def.type) {
       case SonarDef::Type::kMultibeamFan:
-        angle = fan_angle(def_, i);
+        angle = fan_angle(def, i);
         d_S = {std::cos(angle), std::sin(angle), 0.0};
         break;
       case SonarDef::Type::kForwardLooking:
-        angle = fan_angle(def_, i);
+        angle = fan_angle(def, i);
         d_S = {std::cos(angle), 0.0, std::sin(angle)};
         break;
       case SonarDef::Type::kAltimeter:
         d_S = Eigen::Vector3d::UnitZ();
         break;
     }
-    angles_[static_cast<std::size_t>(i)] = angle;
-    directions_B_[static_cast<std::size_t>(i)] = (R_BS * d_S).normalized();
+    out.angles[static_cast<std::size_t>(i)] = angle;
+    out.directions_B[static_cast<std::size_t>(i)] = (R_BS * d_S).normalized();
   }
+  return out;
+}
+
+Sonar::Sonar(SonarDef def, const OccupancyMap& map) : def_(std::move(def)), map_(map) {
+  SonarBeams beams = sonar_beams(def_);
+  angles_ = std::move(beams.angles);
+  directions_B_ = std::move(beams.directions_B);
 }
 
 Eigen::Vector3d Sonar::origin_W(const Eigen::Vector3d& p_W, const Eigen::Quaterniond& q_WB) const {

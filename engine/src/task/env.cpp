@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "docksim/kinematics.h"
+#include "task/env_sensors.h"
 
 namespace docksim {
 
@@ -77,6 +78,14 @@ DockingEnv::DockingEnv(std::shared_ptr<const ScenarioDef> scenario)
     add(obs_space_, "n_" + v.thrusters[i].name, -1.0f, 1.0f);
     add(act_space_, v.thrusters[i].name, -1.0f, 1.0f);
   }
+  if (t.observe_sonar && scenario_->sensors.empty())
+    throw std::invalid_argument("task.observe_sonar is true but the scenario has no sensors");
+  if (!scenario_->sensors.empty()) sensors_ = std::make_unique<EnvSensors>(*scenario_);
+  if (t.observe_sonar)
+    for (const SensorDef& d : scenario_->sensors) {
+      for (int b = 0; b < d.sonar.beams; ++b)
+        add(obs_space_, d.name + "_beam" + beam_index_text(b, d.sonar.beams), 0.0f, 1.0f);
+    }
   if (t.reward.type == RewardType::kContinuous && t.reward.w_thrust.size() != actuated_.size() &&
       t.reward.w_thrust.size() != 1)
     throw LoadError({scenario_->file, 0, 0}, "task.reward.w_thrust",
@@ -87,6 +96,22 @@ DockingEnv::DockingEnv(std::shared_ptr<const ScenarioDef> scenario)
   thrust_act_.assign(actuated_.size(), 0.0);
   info_.reward_terms = reward_terms(t.reward, model_->sim.mode);
   rng_.seed(derive_seed(scenario_->seed, /*stream: spawns*/ 2));
+}
+
+DockingEnv::~DockingEnv() = default;
+DockingEnv::DockingEnv(DockingEnv&&) noexcept = default;
+DockingEnv& DockingEnv::operator=(DockingEnv&&) noexcept = default;
+
+std::size_t DockingEnv::sensor_count() const { return sensors_ ? sensors_->size() : 0; }
+
+const Sonar& DockingEnv::sonar(std::size_t k) const {
+  DOCKSIM_DEMAND(k < sensor_count());
+  return sensors_->sonar(k);
+}
+
+const SonarScan& DockingEnv::sonar_scan(std::size_t k) const {
+  DOCKSIM_DEMAND(k < sensor_count());
+  return sensors_->scan(k);
 }
 
 Vec3 DockingEnv::nose_rel_S() const {
@@ -112,6 +137,7 @@ StepResult DockingEnv::start(const Vec3& p_S, double yaw_S, std::uint64_t curren
   eta0 << frame_.to_world(p_S), e;
   state_ = sim_->initial_state(eta0, Vec6::Zero(), current_seed);
   contacts_ = 0;
+  if (sensors_) sensors_->reset(derive_seed(current_seed, /*stream: range noise*/ 3));
   return observe(0.0, false, false);
 }
 
@@ -199,6 +225,10 @@ StepResult DockingEnv::observe(double reward_value, bool terminated, bool trunca
   out.obs.push_back(static_cast<float>(n(5)));
   for (std::size_t i : actuated_)
     out.obs.push_back(static_cast<float>(state_.rpm[i] / model_->vehicle.thrusters[i].max_rpm));
+  if (sensors_) {
+    sensors_->update(state_);
+    if (scenario_->task.observe_sonar) sensors_->append_normalised(out.obs);
+  }
   for (std::size_t i = 0; i < out.obs.size(); ++i) out.obs[i] = std::clamp(out.obs[i], obs_space_.low[i], obs_space_.high[i]);
 
   info_.steps = static_cast<int>(state_.step);

@@ -8,6 +8,7 @@
 
 #include "docksim/vehicle.h"
 #include "io/yaml_reader.h"
+#include "vehicle/sensor_yaml.h"
 
 namespace docksim {
 
@@ -159,7 +160,7 @@ VehicleDef load_vehicle(const std::string& path, std::vector<std::string>* warni
   root.check_keys({"name", "description", "convention", "mass", "inertia", "center_of_gravity",
                    "center_of_buoyancy", "volume", "neutrally_buoyant", "added_mass", "linear_damping",
                    "forward_speed_damping", "forward_speed_term", "quadratic_damping", "thrusters",
-                   "hull", "nose"});
+                   "hull", "nose", "sensors"});
   VehicleDef v;
   v.source_file = path;
   v.name = root.get_string("name", "vehicle");
@@ -221,6 +222,7 @@ VehicleDef load_vehicle(const std::string& path, std::vector<std::string>* warni
   }
   v.nose_B = root.has("nose") ? to_sname(root["nose"].as_vec3(), uuv)
                               : Vec3(v.hull.center_B + Vec3(0.5 * v.hull.length, 0, 0));
+  if (auto sensors = root.find("sensors")) read_sensors(*sensors, uuv, v.sensors);
   warn_signed_damping(v, warnings);
   return v;
 }

@@ -1,0 +1,321 @@
+// docksim figures — a scenario and its trajectories as a RenderScene. See docksim/scene_builder.h.
+#include "docksim/scene_builder.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "docksim/render_shapes.h"
+#include "docksim/station.h"
+
+namespace docksim {
+namespace {
+
+// Colours (linear RGBA as written).
+const Eigen::Vector4f kStation{0.80f, 0.82f, 0.84f, 1.f};
+const Eigen::Vector4f kHull{1.0f, 0.78f, 0.22f, 1.f};  // signal yellow
+const Eigen::Vector4f kFins{0.16f, 0.18f, 0.21f, 1.f};
+const Eigen::Vector4f kRegion{0.25f, 0.95f, 0.55f, 0.26f};
+const Eigen::Vector4f kRegionLine{0.35f, 0.95f, 0.60f, 0.85f};
+const Eigen::Vector4f kGoalZone{0.60f, 1.00f, 0.45f, 0.50f};
+const Eigen::Vector4f kGoalZoneLine{0.75f, 1.00f, 0.55f, 1.f};
+const Eigen::Vector4f kSeabed{0.14f, 0.26f, 0.33f, 1.f};
+const Eigen::Vector4f kSeabedGrid{0.24f, 0.38f, 0.45f, 1.f};
+const Eigen::Vector4f kDocked{0.25f, 0.92f, 0.35f, 1.f};
+const Eigen::Vector4f kFailed{0.95f, 0.18f, 0.18f, 1.f};
+
+// Planar figures put the flat region a little below the trajectories (z is down), so the lines
+// stay on top in the top view and the translucent sheets do not fight.
+constexpr double kRegionDrop = 0.03;    // [m]
+constexpr double kGoalZoneDrop = 0.015;  // [m]
+
+// The vehicle: capsule hull, and cruciform tail fins so its heading reads in a top view.
+void add_vehicle(RenderScene& scene, const VehicleDef& v, const BodyPose& pose) {
+  double length = v.hull.length, diameter = v.hull.diameter;
+  Eigen::Vector3d center = v.hull.center_B;
+  if (!(length > 0 && diameter > 0)) {  // no hull in the file: from the nose, or 1 m
+    length = std::max(2.0 * v.nose_B.norm(), 1.0);
+    diameter = 0.1 * length;
+    center.setZero();
+  }
+  scene.meshes.push_back(make_capsule(length, diameter, center, pose.R_WB, pose.p_W, kHull, 40));
+  const double r = 0.5 * diameter, rear = center.x() - 0.5 * length + 0.35 * r;
+  const double chord = std::min(0.12 * length, 4 * r), span = 1.9 * r, thick = 0.06 * r;
+  const Eigen::Vector3d p_fin = pose.p_W + pose.R_WB * Eigen::Vector3d(0, center.y(), center.z());
+  scene.meshes.push_back(make_loft({{rear, span, thick}, {rear + chord, 0.9 * r, thick}},
+                                   pose.R_WB, p_fin, kFins));
+  scene.meshes.push_back(make_loft({{rear, thick, span}, {rear + chord, thick, 0.9 * r}},
+                                   pose.R_WB, p_fin, kFins));
+}
+
+// Half widths of the goal tolerance (success box clipped to the region) at distance d in front
+// of the goal: piecewise linear, kinks where the region's width reaches the tolerance.
+std::vector<LoftSection> goal_zone_sections(const DockingDef& dock, bool planar) {
+  const double len = dock.region.length, ty = std::tan(dock.region.half_angle_y),
+               tz = std::tan(dock.region.half_angle_z);
+  const double d0 = std::max(0.0, -dock.success.x_max), d1 = std::min(len, -dock.success.x_min);
+  if (!(d1 > d0)) return {};
+  std::vector<double> ds = {d0, d1};
+  if (ty > 0 && dock.success.y_tolerance / ty > d0 && dock.success.y_tolerance / ty < d1)
+    ds.push_back(dock.success.y_tolerance / ty);
+  if (!planar && tz > 0 && dock.success.z_tolerance / tz > d0 && dock.success.z_tolerance / tz < d1)
+    ds.push_back(dock.success.z_tolerance / tz);
+  std::sort(ds.begin(), ds.end());
+  std::vector<LoftSection> out;
+  for (double d : ds)
+    out.push_back({-d, std::min(d * ty, dock.success.y_tolerance),
+                   planar ? 0.0 : std::min(d * tz, dock.success.z_tolerance)});
+  return out;
+}
+
+// Top-view footprint of a loft in F (the outline of its widest extent in y), closed, in the
+// world at depth z_W.
+RenderPolyline footprint(const std::vector<LoftSection>& sections, const StationFrame& frame,
+                         const Eigen::Vector3d& p_goal_S, double z_W, const Eigen::Vector4f& rgba) {
+  RenderPolyline line;
+  for (const auto& s : sections) line.points.push_back(frame.to_world(p_goal_S + Eigen::Vector3d(s.x, s.half_y, 0)));
+  for (auto it = sections.rbegin(); it != sections.rend(); ++it)
+    line.points.push_back(frame.to_world(p_goal_S + Eigen::Vector3d(it->x, -it->half_y, 0)));
+  line.points.push_back(line.points.front());
+  for (auto& p : line.points) p.z() = z_W;
+  line.rgba = rgba;
+  line.width_px = 1.5f;
+  line.start_marker = line.end_marker = false;
+  return line;
+}
+
+// The workspace box in S (planar: flat at the goal depth; an unbounded z likewise).
+std::array<Eigen::Vector3d, 2> workspace_S(const ScenarioDef& s) {
+  Eigen::Vector3d lo = s.task.workspace_min_S, hi = s.task.workspace_max_S;
+  if (s.sim.mode == Mode::kPlanar || !std::isfinite(lo.z()) || !std::isfinite(hi.z()))
+    lo.z() = hi.z() = s.station.docking.goal_S.z();
+  return {lo, hi};
+}
+
+std::array<Eigen::Vector3d, 8> box_corners(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+  std::array<Eigen::Vector3d, 8> c;
+  for (int i = 0; i < 8; ++i)
+    c[i] = Eigen::Vector3d((i & 1) ? hi.x() : lo.x(), (i & 2) ? hi.y() : lo.y(),
+                           (i & 4) ? hi.z() : lo.z());
+  return c;
+}
+
+// An axis-aligned workspace (station not rotated) uses the renderer's box outline; a rotated
+// one becomes closed polylines without markers.
+void add_workspace(RenderScene& scene, const ScenarioDef& s, const StationFrame& frame) {
+  const auto [lo, hi] = workspace_S(s);
+  if (!lo.allFinite() || !hi.allFinite()) return;
+  const bool aligned = (frame.R_WS - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() < 1e-12;
+  if (aligned) {
+    scene.workspace_W = Eigen::AlignedBox3d(frame.to_world(lo), frame.to_world(hi));
+    return;
+  }
+  const auto c = box_corners(lo, hi);
+  auto line = [&](std::vector<int> idx) {
+    RenderPolyline p;
+    for (int i : idx) p.points.push_back(frame.to_world(c[i]));
+    p.rgba = scene.workspace_rgba;
+    p.width_px = 1.5f;
+    p.start_marker = p.end_marker = false;
+    scene.polylines.push_back(std::move(p));
+  };
+  line({0, 1, 3, 2, 0});
+  if (hi.z() > lo.z()) {
+    line({4, 5, 7, 6, 4});
+    for (int i = 0; i < 4; ++i) line({i, i + 4});
+  }
+}
+
+// Constant: its vector; Gauss-Markov: the vector of the channel means.
+Eigen::Vector3d mean_current_W(const CurrentDef& c) {
+  switch (c.type) {
+    case CurrentType::kConstant:
+      return c.velocity_W;
+    case CurrentType::kGaussMarkov: {
+      const double s = c.speed.mean, a = c.horizontal_angle.mean, b = c.vertical_angle.mean;
+      return s * Eigen::Vector3d(std::cos(a) * std::cos(b), std::sin(a) * std::cos(b), std::sin(b));
+    }
+    default:
+      return Eigen::Vector3d::Zero();
+  }
+}
+
+// Arrow of fixed drawn length (14% of the workspace) east of the workspace's north-east corner
+// (outside it, clear of the trajectories), labelled with the speed.
+void add_current(RenderScene& scene, const ScenarioDef& s, const StationFrame& frame) {
+  const Eigen::Vector3d v = mean_current_W(s.current);
+  const double speed = v.norm();
+  if (!(speed > 1e-9)) return;
+  const auto [lo, hi] = workspace_S(s);
+  Eigen::AlignedBox3d ws_W;
+  for (const auto& p : box_corners(lo, hi)) ws_W.extend(frame.to_world(p));
+  if (ws_W.isEmpty() || !ws_W.sizes().allFinite()) return;
+  const Eigen::Vector3d size = ws_W.sizes();
+  const double length = 0.14 * std::max({size.x(), size.y(), 1.0});
+  const Eigen::Vector3d centre(ws_W.max().x() - 0.1 * size.x(), ws_W.max().y() + 0.12 * size.y(),
+                               frame.to_world(s.station.docking.goal_S).z());
+  RenderArrow arrow;
+  arrow.vector_W = length * v / speed;
+  arrow.origin_W = centre - 0.5 * arrow.vector_W;
+  arrow.label = fmt::format("{:.3g} m/s", speed);
+  scene.current = arrow;
+}
+
+}  // namespace
+
+Eigen::Vector4f trajectory_colour(std::size_t i) {
+  static const std::array<Eigen::Vector4f, 10> kPalette = {{
+      {0.55f, 0.88f, 1.00f, 1.f},  // sky
+      {1.00f, 0.55f, 0.15f, 1.f},  // orange
+      {1.00f, 0.52f, 0.75f, 1.f},  // pink
+      {0.80f, 0.65f, 1.00f, 1.f},  // lavender
+      {0.45f, 0.95f, 0.88f, 1.f},  // aqua
+      {1.00f, 0.78f, 0.60f, 1.f},  // peach
+      {0.62f, 0.72f, 1.00f, 1.f},  // periwinkle
+      {0.95f, 0.95f, 0.95f, 1.f},  // white
+      {0.85f, 0.70f, 0.45f, 1.f},  // sand
+      {0.93f, 0.60f, 0.93f, 1.f},  // orchid
+  }};
+  return kPalette[i % kPalette.size()];
+}
+
+std::optional<CameraDef::Kind> camera_kind_from_string(std::string_view name) {
+  if (name == "top") return CameraDef::Kind::kTop;
+  if (name == "side") return CameraDef::Kind::kSide;
+  if (name == "iso") return CameraDef::Kind::kIso;
+  if (name == "chase") return CameraDef::Kind::kChase;
+  return std::nullopt;
+}
+
+const char* to_string(CameraDef::Kind kind) {
+  switch (kind) {
+    case CameraDef::Kind::kTop:
+      return "top";
+    case CameraDef::Kind::kSide:
+      return "side";
+    case CameraDef::Kind::kIso:
+      return "iso";
+    default:
+      return "chase";
+  }
+}
+
+Figure build_figure(const ScenarioDef& s, const std::vector<TrajectoryData>& trajectories,
+                    const FigureOptions& o) {
+  Figure fig;
+  RenderScene& scene = fig.scene;
+  const StationFrame frame = station_frame(s.station);
+  const bool planar = s.sim.mode == Mode::kPlanar;
+  const DockingDef& dock = s.station.docking;
+
+  // ---- station ----
+  if (s.station_mesh_W) {
+    RenderMesh m;
+    m.vertices = s.station_mesh_W->vertices;
+    m.triangles = s.station_mesh_W->triangles;
+    m.rgba = kStation;
+    scene.meshes.push_back(std::move(m));
+  }
+
+  // ---- docking region and goal tolerance, in S with the apex at the goal ----
+  const Eigen::Vector3d down_W(0, 0, 1);
+  const Eigen::Vector3d p_goal_W = frame.to_world(dock.goal_S);
+  const double len = dock.region.length;
+  const std::vector<LoftSection> region = {
+      {0.0, 0.0, 0.0},
+      {-len, len * std::tan(dock.region.half_angle_y),
+       planar ? 0.0 : len * std::tan(dock.region.half_angle_z)}};
+  const auto zone = o.goal_tolerance ? goal_zone_sections(dock, planar) : std::vector<LoftSection>{};
+  scene.translucent.push_back(
+      make_loft(region, frame.R_WS, p_goal_W + (planar ? kRegionDrop : 0.0) * down_W, kRegion));
+  if (!zone.empty())
+    scene.translucent.push_back(
+        make_loft(zone, frame.R_WS, p_goal_W + (planar ? kGoalZoneDrop : 0.0) * down_W, kGoalZone));
+  if (o.zones_on_top) {  // above the station and the region (z is down)
+    double z_top = p_goal_W.z();
+    for (const auto& m : scene.meshes)
+      for (const auto& p : m.vertices) z_top = std::min(z_top, p.z());
+    for (const auto& p : scene.translucent.front().vertices) z_top = std::min(z_top, p.z());
+    z_top -= 0.1;
+    scene.polylines.push_back(footprint(region, frame, dock.goal_S, z_top, kRegionLine));
+    if (!zone.empty()) scene.polylines.push_back(footprint(zone, frame, dock.goal_S, z_top, kGoalZoneLine));
+  }
+
+  fig.docking_W = s.station_mesh_W ? s.station_mesh_W->bounds() : Eigen::AlignedBox3d(p_goal_W, p_goal_W);
+  for (const auto& p : scene.translucent.front().vertices) fig.docking_W.extend(p);
+
+  // ---- workspace, current ----
+  add_workspace(scene, s, frame);
+  if (o.current) add_current(scene, s, frame);
+
+  // ---- trajectories: nose paths ----
+  for (std::size_t i = 0; i < trajectories.size(); ++i) {
+    RenderPolyline line;
+    line.points = trajectories[i].nose_W;
+    line.rgba = trajectory_colour(o.first_colour + i);
+    line.end_rgba = trajectory_docked(trajectories[i], s) ? kDocked : kFailed;
+    line.width_px = o.line_width_px;
+    line.marker_px = o.marker_px;
+    scene.polylines.push_back(std::move(line));
+  }
+
+  // ---- vehicle on the first trajectory ----
+  if (o.vehicle && !trajectories.empty()) {
+    const TrajectoryData& first = trajectories.front();
+    fig.vehicle = pose_at(first, o.vehicle_time.value_or(first.t.back()));
+    fig.vehicle_mesh = scene.meshes.size();
+    add_vehicle(scene, s.vehicle, *fig.vehicle);
+  } else if (o.vehicle_time && trajectories.empty()) {
+    throw std::invalid_argument("--time needs a trajectory (--trajectory CSV or --run DIR)");
+  }
+
+  // ---- seabed: 3 m below the deepest thing drawn, on a half-metre step ----
+  double deepest = p_goal_W.z();
+  for (const auto* list : {&scene.meshes, &scene.translucent})
+    for (const auto& m : *list)
+      for (const auto& p : m.vertices)
+        if (std::isfinite(p.z())) deepest = std::max(deepest, p.z());
+  for (const auto& l : scene.polylines)  // the outlines on top are never the deepest
+    for (const auto& p : l.points)
+      if (std::isfinite(p.z())) deepest = std::max(deepest, p.z());
+  if (scene.workspace_W) deepest = std::max(deepest, scene.workspace_W->max().z());
+  fig.seabed_depth_m = std::ceil((deepest + 3.0) * 2.0) / 2.0;
+  if (o.seabed) {
+    scene.seabed = RenderSeabed{};
+    scene.seabed->depth_m = fig.seabed_depth_m;
+    scene.seabed->rgba = kSeabed;
+    scene.seabed->grid_rgba = kSeabedGrid;
+  }
+  return fig;
+}
+
+Eigen::AlignedBox3d docking_view_bounds(const Figure& figure, double margin_m) {
+  Eigen::AlignedBox3d box = figure.docking_W;
+  if (figure.vehicle) {  // and the hull, if one is drawn
+    const RenderMesh& hull = figure.scene.meshes[figure.vehicle_mesh];
+    for (const auto& p : hull.vertices) box.extend(p);
+  }
+  box.extend(box.min() - Eigen::Vector3d(margin_m, margin_m, 0));
+  box.extend(box.max() + Eigen::Vector3d(margin_m, margin_m, 0));
+  return box;
+}
+
+CameraDef figure_camera(const Figure& figure, CameraDef::Kind kind, int width, int height) {
+  CameraDef cam;
+  cam.kind = kind;
+  cam.width = width;
+  cam.height = height;
+  if (kind == CameraDef::Kind::kChase) {
+    if (!figure.vehicle)
+      throw std::invalid_argument(
+          "--camera chase follows the vehicle: give a trajectory (--trajectory CSV or --run DIR)");
+    cam.p_WB = figure.vehicle->p_W;
+    cam.R_WB = figure.vehicle->R_WB;
+  }
+  return cam;
+}
+
+}  // namespace docksim

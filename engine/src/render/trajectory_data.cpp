@@ -1,0 +1,173 @@
+// docksim figures — reading trajectories and run directories. See docksim/scene_builder.h.
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <stdexcept>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "docksim/csv_io.h"
+#include "docksim/error.h"
+#include "docksim/kinematics.h"
+#include "docksim/scene_builder.h"
+#include "docksim/station.h"
+
+namespace docksim {
+namespace {
+
+namespace fs = std::filesystem;
+
+int column(const CsvTable& table, const std::string& name) {
+  const auto it = std::find(table.header.begin(), table.header.end(), name);
+  return it == table.header.end() ? -1 : int(it - table.header.begin());
+}
+
+// Orientation of the body relative to the station frame: (yaw, pitch) of R_SB.
+Eigen::Vector3d euler_in_station(const StationFrame& frame, const Eigen::Vector3d& euler_W) {
+  const Quat q_WB = quat_from_euler(euler_W.x(), euler_W.y(), euler_W.z());
+  return euler_from_quat(Quat(frame.R_WS.transpose() * q_WB.toRotationMatrix()));
+}
+
+}  // namespace
+
+TrajectoryData read_trajectory(const std::string& path, const ScenarioDef& scenario) {
+  const CsvTable table = read_numeric_csv(path);
+  static const char* kPose[] = {"t", "x", "y", "z", "phi", "theta", "psi"};
+  int c[7];
+  for (int i = 0; i < 7; ++i) {
+    c[i] = column(table, kPose[i]);
+    if (c[i] < 0)
+      throw LoadError({path, 0, 0}, "header",
+                      fmt::format("missing column '{}' (a trajectory needs t,x,y,z,phi,theta,psi)",
+                                  kPose[i]));
+  }
+  const int nx = column(table, "nose_x"), ny = column(table, "nose_y"), nz = column(table, "nose_z");
+  const int nose_cols = (nx >= 0) + (ny >= 0) + (nz >= 0);
+  if (nose_cols != 0 && nose_cols != 3)
+    throw LoadError({path, 0, 0}, "header",
+                    "has some but not all of the columns nose_x,nose_y,nose_z (expected all three "
+                    "or none)");
+  if (table.rows.empty()) throw LoadError({path, 0, 0}, "", "no rows (expected at least one state)");
+
+  TrajectoryData traj;
+  traj.file = path;
+  traj.nose_from_file = nose_cols == 3;
+  const StationFrame frame = station_frame(scenario.station);
+  const Vec3 goal_S = scenario.station.docking.goal_S;
+  for (std::size_t k = 0; k < table.rows.size(); ++k) {
+    const auto& r = table.rows[k];
+    if (!traj.t.empty() && r[c[0]] < traj.t.back())
+      throw LoadError({path, table.row_lines[k], c[0] + 1}, "t",
+                      fmt::format("time goes backwards (got {}, after {})", r[c[0]], traj.t.back()));
+    traj.t.push_back(r[c[0]]);
+    traj.p_W.emplace_back(r[c[1]], r[c[2]], r[c[3]]);
+    traj.euler.emplace_back(r[c[4]], r[c[5]], r[c[6]]);
+    if (traj.nose_from_file)
+      traj.nose_W.push_back(frame.to_world(goal_S + Vec3(r[nx], r[ny], r[nz])));
+    else
+      traj.nose_W.push_back(traj.p_W.back() +
+                            quat_from_euler(r[c[4]], r[c[5]], r[c[6]]) * scenario.vehicle.nose_B);
+  }
+  return traj;
+}
+
+bool docked_at_end(const TrajectoryData& traj, const ScenarioDef& scenario) {
+  if (traj.t.empty()) return false;
+  const StationFrame frame = station_frame(scenario.station);
+  const Eigen::Vector3d e_S = euler_in_station(frame, traj.euler.back());
+  return docking_success(scenario.station.docking, frame.to_station(traj.nose_W.back()), e_S.z(),
+                         e_S.y(), scenario.sim.mode);
+}
+
+bool trajectory_docked(const TrajectoryData& traj, const ScenarioDef& scenario) {
+  return traj.success ? *traj.success : docked_at_end(traj, scenario);
+}
+
+BodyPose pose_at(const TrajectoryData& traj, double t) {
+  if (traj.t.empty()) throw std::invalid_argument(traj.file + ": trajectory has no rows");
+  const double t0 = traj.t.front(), t1 = traj.t.back(), tol = 1e-9 * std::max(1.0, std::abs(t1));
+  if (!std::isfinite(t) || t < t0 - tol || t > t1 + tol)
+    throw std::invalid_argument(fmt::format(
+        "--time {} is outside the trajectory {} (t from {} to {} s)", t, traj.file, t0, t1));
+  t = std::clamp(t, t0, t1);
+  // First row with time >= t; interpolate from the row before it.
+  const std::size_t j = std::size_t(std::lower_bound(traj.t.begin(), traj.t.end(), t) - traj.t.begin());
+  const std::size_t i = j == 0 ? 0 : j - 1, k = std::min(j, traj.t.size() - 1);
+  const double dt = traj.t[k] - traj.t[i];
+  const double a = dt > 0 ? (t - traj.t[i]) / dt : 1.0;
+  auto q = [&](std::size_t n) {
+    return quat_from_euler(traj.euler[n].x(), traj.euler[n].y(), traj.euler[n].z());
+  };
+  BodyPose pose;
+  pose.p_W = (1 - a) * traj.p_W[i] + a * traj.p_W[k];
+  pose.R_WB = q(i).slerp(a, q(k)).toRotationMatrix();
+  return pose;
+}
+
+RunListing list_run(const std::string& dir) {
+  RunListing run;
+  run.dir = dir;
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec))
+    throw LoadError({dir, 0, 0}, "", "not a directory (expected a run directory from `docksim run`)");
+  const fs::path episodes = fs::path(dir) / "episodes";
+  const std::regex name(R"(episode_(\d+)\.csv)");
+  std::vector<std::pair<int, std::string>> files;
+  if (fs::is_directory(episodes, ec))
+    for (const auto& entry : fs::directory_iterator(episodes)) {
+      std::smatch m;
+      const std::string file = entry.path().filename().string();
+      if (entry.is_regular_file() && std::regex_match(file, m, name))
+        files.emplace_back(std::stoi(m[1].str()), entry.path().string());
+    }
+  if (files.empty())
+    throw LoadError({dir, 0, 0}, "",
+                    "not a run directory (no episodes/episode_NNN.csv; expected the output of "
+                    "`docksim run --out DIR`)");
+  std::sort(files.begin(), files.end());
+  for (const auto& [n, f] : files) {
+    run.episodes.push_back(n);
+    run.episode_files.push_back(f);
+  }
+  run.success.assign(files.size(), std::nullopt);
+
+  const fs::path summary = fs::path(dir) / "summary.json";
+  if (!fs::exists(summary, ec)) return run;
+  std::ifstream in(summary);
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw LoadError({summary.string(), 0, 0}, "", std::string("not valid JSON: ") + e.what());
+  }
+  if (j.contains("scenario") && j["scenario"].is_string()) {
+    run.scenario_file = j["scenario"].get<std::string>();
+    // A relative path is relative to where the run was started; failing that, to the run.
+    if (fs::path(run.scenario_file).is_relative() && !fs::exists(run.scenario_file, ec))
+      run.scenario_file = (fs::path(dir) / run.scenario_file).lexically_normal().string();
+  }
+  if (j.contains("per_episode") && j["per_episode"].is_array())
+    for (const auto& e : j["per_episode"]) {
+      if (!e.is_object() || !e.contains("episode") || !e["episode"].is_number_integer() ||
+          !e.contains("success") || !e["success"].is_boolean())
+        continue;
+      const auto it = std::find(run.episodes.begin(), run.episodes.end(), e["episode"].get<int>());
+      if (it != run.episodes.end()) run.success[std::size_t(it - run.episodes.begin())] = e["success"].get<bool>();
+    }
+  return run;
+}
+
+std::vector<TrajectoryData> read_run(const RunListing& run, const ScenarioDef& scenario) {
+  std::vector<TrajectoryData> out;
+  for (std::size_t i = 0; i < run.episode_files.size(); ++i) {
+    out.push_back(read_trajectory(run.episode_files[i], scenario));
+    out.back().episode = run.episodes[i];
+    out.back().success = run.success[i];
+  }
+  return out;
+}
+
+}  // namespace docksim
