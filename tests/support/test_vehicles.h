@@ -5,6 +5,8 @@
 #include <fstream>
 #include <string>
 
+#include <unistd.h>
+
 #include "docksim/vehicle.h"
 
 namespace docksim::test {
@@ -13,9 +15,10 @@ inline std::string source_path(const std::string& rel) { return std::string(DOCK
 
 inline VehicleDef deepleng() { return load_vehicle(source_path("assets/vehicles/deepleng.yaml")); }
 
-// Writes text to a fresh file under the test temp dir and returns its path.
+// Writes text to a fresh file under a temp dir of this process (ctest runs tests in parallel
+// processes, which must not share file names) and returns its path.
 inline std::string write_temp(const std::string& name, const std::string& text) {
-  auto dir = std::filesystem::temp_directory_path() / "docksim_tests";
+  auto dir = std::filesystem::temp_directory_path() / "docksim_tests" / std::to_string(::getpid());
   std::filesystem::create_directories(dir);
   auto p = dir / name;
   std::ofstream(p) << text;
