@@ -5,3 +5,28 @@ add_subdirectory(nn)            # Eigen neural-network core: docksim_nn
 add_library(docksim_control STATIC baseline/los_pid.cpp rollout.cpp)
 target_include_directories(docksim_control PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(docksim_control PUBLIC docksim)
+
+# Deep RL: TD3, SAC, PPO, their buffers, the training loop, policy files (numpy-readable .npz).
+find_package(ZLIB REQUIRED)
+add_library(docksim_rl STATIC
+  agent.cpp
+  archive.cpp
+  config.cpp
+  eval_stats.cpp
+  npz.cpp
+  obs_normalizer.cpp
+  policy_controller.cpp
+  policy_file.cpp
+  ppo.cpp
+  replay_buffer.cpp
+  rollout_buffer.cpp
+  sac.cpp
+  sha256.cpp
+  td3.cpp
+  toy_env.cpp
+  trainer.cpp
+)
+target_include_directories(docksim_rl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(docksim_rl
+  PUBLIC docksim docksim_nn docksim_control nlohmann_json::nlohmann_json
+  PRIVATE fmt::fmt yaml-cpp ZLIB::ZLIB)

@@ -8,6 +8,11 @@ if(TARGET docksim_reference)
   target_link_libraries(docksim_bench_engine PRIVATE docksim docksim_reference benchmark::benchmark)
 endif()
 
+# Sensing: rays/s of a 64-beam sonar scan and the cost per environment step with and without it.
+add_executable(docksim_bench_sensing sensing_bench.cpp)
+target_compile_definitions(docksim_bench_sensing PRIVATE DOCKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(docksim_bench_sensing PRIVATE docksim benchmark::benchmark)
+
 add_executable(docksim_bench_env env_bench.cpp)
 target_compile_definitions(docksim_bench_env PRIVATE DOCKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(docksim_bench_env PRIVATE docksim benchmark::benchmark)
@@ -17,7 +22,7 @@ add_executable(docksim_bench_render render_bench.cpp)
 target_compile_definitions(docksim_bench_render PRIVATE DOCKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(docksim_bench_render PRIVATE docksim_scene benchmark::benchmark)
 
-# Sensing: rays/s of a 64-beam sonar scan and the cost per environment step with and without it.
-add_executable(docksim_bench_sensing sensing_bench.cpp)
-target_compile_definitions(docksim_bench_sensing PRIVATE DOCKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(docksim_bench_sensing PRIVATE docksim benchmark::benchmark)
+# RL: TD3/SAC update cost, a PPO rollout + update, a 1e4-step TD3 training run.
+add_executable(docksim_bench_rl rl_bench.cpp)
+target_compile_definitions(docksim_bench_rl PRIVATE DOCKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(docksim_bench_rl PRIVATE docksim_rl benchmark::benchmark)

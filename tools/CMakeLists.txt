@@ -3,11 +3,13 @@ add_executable(docksim_cli
   docksim/cmd_simulate.cpp
   docksim/cmd_run.cpp
   docksim/cmd_validate.cpp
+  docksim/cmd_train.cpp
+  docksim/cmd_eval.cpp
   docksim/cmd_map.cpp
   docksim/cmd_render.cpp
   docksim/cmd_report.cpp
   docksim/run_writer.cpp
 )
 set_target_properties(docksim_cli PROPERTIES OUTPUT_NAME docksim)
-target_link_libraries(docksim_cli PRIVATE docksim docksim_control docksim_scene CLI11::CLI11 spdlog::spdlog fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(docksim_cli PRIVATE docksim docksim_control docksim_rl docksim_scene CLI11::CLI11 spdlog::spdlog fmt::fmt nlohmann_json::nlohmann_json)
 target_compile_definitions(docksim_cli PRIVATE DOCKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -12,3 +12,25 @@ add_executable(docksim_nn_tests
 )
 target_link_libraries(docksim_nn_tests PRIVATE docksim_nn GTest::gtest_main)
 gtest_discover_tests(docksim_nn_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+
+# The RL algorithms, buffers, trainer, policy files and CLI (agents/*.cpp, docksim train/eval).
+# Learning tests train on the toy point-reach task with small networks (seconds in Release).
+add_executable(docksim_rl_tests
+  test_policy_file.cpp
+  test_rl_components.cpp
+  test_rl_learning.cpp
+  test_rl_resume.cpp
+)
+target_compile_definitions(docksim_rl_tests PRIVATE
+  DOCKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DOCKSIM_CLI="$<TARGET_FILE:docksim_cli>")
+target_link_libraries(docksim_rl_tests PRIVATE docksim_rl GTest::gtest_main)
+add_dependencies(docksim_rl_tests docksim_cli)
+gtest_discover_tests(docksim_rl_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+
+# docksim train / eval / run --controller through the binary.
+add_executable(docksim_rl_cli_tests test_rl_cli.cpp)
+target_compile_definitions(docksim_rl_cli_tests PRIVATE
+  DOCKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DOCKSIM_CLI="$<TARGET_FILE:docksim_cli>")
+target_link_libraries(docksim_rl_cli_tests PRIVATE docksim_rl nlohmann_json::nlohmann_json GTest::gtest_main)
+add_dependencies(docksim_rl_cli_tests docksim_cli)
+gtest_discover_tests(docksim_rl_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "baseline/los_pid.h"
+#include "policy_controller.h"
 #include "commands.h"
 #include "docksim/error.h"
 #include "docksim/scene_builder.h"
@@ -28,8 +29,13 @@ struct RunOptions {
 
 std::unique_ptr<agents::Controller> make_controller(const std::string& name, const DockingEnv& env) {
   if (name == "baseline") return std::make_unique<agents::BaselineController>(env);
+  // A trained policy: a policy file (.npz), or a training run directory holding policy.npz.
+  const std::filesystem::path p(name);
+  if (std::filesystem::is_directory(p) && std::filesystem::is_regular_file(p / "policy.npz"))
+    return agents::load_policy_controller((p / "policy.npz").string(), env);
+  if (std::filesystem::exists(p) || p.extension() == ".npz") return agents::load_policy_controller(name, env);
   throw LoadError({name, 0, 0}, "--controller",
-                  "unknown controller (expected 'baseline'; trained policy files are not supported by this build yet)");
+                  "unknown controller (expected 'baseline', a policy file or a training run directory)");
 }
 
 void print_table(const std::vector<agents::EpisodeRecord>& recs, const agents::RunSummary& s) {

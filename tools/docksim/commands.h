@@ -13,6 +13,8 @@ using Action = std::function<int()>;
 Action add_simulate(CLI::App& app);
 Action add_run(CLI::App& app);
 Action add_validate(CLI::App& app);
+Action add_train(CLI::App& app);
+Action add_eval(CLI::App& app);
 Action add_map(CLI::App& app);
 Action add_render(CLI::App& app);
 Action add_report(CLI::App& app);

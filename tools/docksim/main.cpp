@@ -23,6 +23,10 @@ int main(int argc, char** argv) {
   actions[run] = docksim::cli::add_run(*run);
   auto* validate = app.add_subcommand("validate", "Check a scenario file and summarise it");
   actions[validate] = docksim::cli::add_validate(*validate);
+  auto* train = app.add_subcommand("train", "Train TD3, SAC or PPO on a scenario (logs, evaluations, checkpoints, resume)");
+  actions[train] = docksim::cli::add_train(*train);
+  auto* eval = app.add_subcommand("eval", "Evaluate trained policies (paper or full protocol; IQM with bootstrap CIs over runs)");
+  actions[eval] = docksim::cli::add_eval(*eval);
   auto* map_cmd = app.add_subcommand("map", "Build a scenario's occupancy map and write it as an OctoMap .bt file");
   actions[map_cmd] = docksim::cli::add_map(*map_cmd);
   auto* render = app.add_subcommand("render", "Draw a scenario and trajectories off screen to a PNG file");

@@ -1,0 +1,157 @@
+#include "config.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdlib>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include "docksim/error.h"
+
+namespace docksim::agents {
+
+namespace {
+
+std::string trim(std::string s) {
+  const auto b = s.find_first_not_of(" \t");
+  const auto e = s.find_last_not_of(" \t");
+  return b == std::string::npos ? "" : s.substr(b, e - b + 1);
+}
+
+[[noreturn]] void bad(const std::string& where, const std::string& key, const std::string& problem) {
+  throw LoadError({where, 0, 0}, key, problem);
+}
+
+double parse_double(const std::string& t, const std::string& where, const std::string& key) {
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(t.c_str(), &end);
+  if (t.empty() || *end != '\0' || errno == ERANGE) bad(where, key, fmt::format("not a number (got '{}')", t));
+  return v;
+}
+
+std::int64_t parse_int(const std::string& t, const std::string& where, const std::string& key) {
+  const double v = parse_double(t, where, key);  // accepts 1e5
+  if (v != static_cast<double>(static_cast<std::int64_t>(v)))
+    bad(where, key, fmt::format("not an integer (got '{}')", t));
+  return static_cast<std::int64_t>(v);
+}
+
+const ConfigField& find(const ConfigFields& fields, const std::string& key, const std::string& where) {
+  for (const auto& f : fields)
+    if (f.key == key) return f;
+  std::vector<std::string> keys;
+  for (const auto& f : fields) keys.push_back(f.key);
+  const std::string near = closest_match(key, keys);
+  bad(where, key, near.empty() ? "unknown key" : fmt::format("unknown key (did you mean '{}'?)", near));
+}
+
+void flatten(const YAML::Node& n, const std::string& prefix, const ConfigFields& fields, const std::string& path,
+             const std::vector<std::string>& ignore) {
+  for (const auto& kv : n) {
+    const std::string k = kv.first.as<std::string>();
+    const std::string key = prefix.empty() ? k : prefix + "." + k;
+    if (prefix.empty() && std::find(ignore.begin(), ignore.end(), k) != ignore.end()) continue;
+    const YAML::Mark m = kv.second.Mark();
+    const std::string where = fmt::format("{}:{}:{}", path, m.line + 1, m.column + 1);
+    if (kv.second.IsMap()) {
+      flatten(kv.second, key, fields, path, ignore);
+    } else if (kv.second.IsSequence()) {
+      std::string text = "[";
+      for (std::size_t i = 0; i < kv.second.size(); ++i) text += (i ? "," : "") + kv.second[i].as<std::string>();
+      set_config(fields, key, text + "]", where);
+    } else {
+      set_config(fields, key, kv.second.IsNull() ? "" : kv.second.as<std::string>(), where);
+    }
+  }
+}
+
+}  // namespace
+
+void set_config(const ConfigFields& fields, const std::string& key, const std::string& raw, const std::string& where) {
+  const ConfigField& f = find(fields, key, where);
+  const std::string t = trim(raw);
+  std::visit(
+      [&](auto* p) {
+        using T = std::remove_pointer_t<decltype(p)>;
+        if constexpr (std::is_same_v<T, double>) {
+          *p = parse_double(t, where, key);
+        } else if constexpr (std::is_same_v<T, std::int64_t>) {
+          *p = parse_int(t, where, key);
+        } else if constexpr (std::is_same_v<T, bool>) {
+          if (t == "true" || t == "1") *p = true;
+          else if (t == "false" || t == "0") *p = false;
+          else bad(where, key, fmt::format("not a boolean (got '{}', expected true or false)", t));
+        } else if constexpr (std::is_same_v<T, std::string>) {
+          *p = t;
+        } else {
+          std::string s = t;
+          if (s.size() < 2 || s.front() != '[' || s.back() != ']')
+            bad(where, key, fmt::format("not a list (got '{}', expected e.g. [400, 300])", t));
+          std::vector<std::int64_t> v;
+          std::stringstream ss(s.substr(1, s.size() - 2));
+          for (std::string item; std::getline(ss, item, ',');)
+            if (!trim(item).empty()) v.push_back(parse_int(trim(item), where, key));
+          for (auto x : v)
+            if (x < 1) bad(where, key, fmt::format("sizes must be >= 1 (got {})", x));
+          *p = v;
+        }
+      },
+      f.value);
+}
+
+void apply_assignment(const ConfigFields& fields, const std::string& a) {
+  const auto eq = a.find('=');
+  if (eq == std::string::npos) bad("--set", a, "expected key=value");
+  set_config(fields, trim(a.substr(0, eq)), a.substr(eq + 1), "--set");
+}
+
+void apply_yaml_file(const ConfigFields& fields, const std::string& path, const std::vector<std::string>& ignore) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    bad(path, "", "cannot open config file");
+  } catch (const YAML::ParserException& e) {
+    throw LoadError({path, e.mark.line + 1, e.mark.column + 1}, "", e.msg);
+  }
+  if (root.IsNull()) return;
+  if (!root.IsMap()) bad(path, "", "a config file is a map of keys");
+  flatten(root, "", fields, path, ignore);
+}
+
+std::string yaml_top_level(const std::string& path, const std::string& key) {
+  try {
+    const YAML::Node root = YAML::LoadFile(path);
+    if (root.IsMap() && root[key] && root[key].IsScalar()) return root[key].as<std::string>();
+  } catch (const YAML::Exception&) {
+  }
+  return "";
+}
+
+nlohmann::json config_to_json(const ConfigFields& fields) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& f : fields) std::visit([&](auto* p) { j[f.key] = *p; }, f.value);
+  return j;
+}
+
+void config_from_json(const ConfigFields& fields, const nlohmann::json& j, const std::string& where) {
+  for (const auto& f : fields) {
+    if (!j.contains(f.key)) bad(where, f.key, "missing from the recorded configuration");
+    std::visit([&](auto* p) { *p = j.at(f.key).get<std::remove_pointer_t<decltype(p)>>(); }, f.value);
+  }
+}
+
+std::string config_text(const ConfigFields& fields) {
+  std::string out;
+  for (const auto& f : fields) {
+    std::string v;
+    std::visit([&](auto* p) { v = nlohmann::json(*p).dump(); }, f.value);
+    out += fmt::format("{:<28} {:<22} # {}\n", f.key, v, f.doc);
+  }
+  return out;
+}
+
+}  // namespace docksim::agents

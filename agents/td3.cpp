@@ -1,0 +1,163 @@
+// docksim agents — TD3: twin delayed deep deterministic policy gradient.
+//
+//   act:     a = clip(π(s) + N(0, σ_explore), -1, 1)        (uniform random for learning_starts steps)
+//   target:  ã = clip(π'(s') + clip(N(0, σ_target), -c, c), -1, 1)            target policy smoothing
+//            y = r + γ (1 - terminated) min(Q1'(s', ã), Q2'(s', ã))            clipped double Q
+//   critics: L = mean (Q1(s, a) - y)² + mean (Q2(s, a) - y)²
+//   every policy_delay critic updates:                                          delayed updates
+//            actor  L = -mean Q1(s, π(s));   θ' ← τ θ + (1 - τ) θ' for π', Q1', Q2'
+// The same order of operations as SB3's TD3.train() and CleanRL's td3_continuous_action.py.
+#include "td3.h"
+
+#include <algorithm>
+#include <limits>
+
+#include "nn/init.h"
+#include "nn/losses.h"
+#include "nn/polyak.h"
+
+namespace docksim::agents {
+
+ConfigFields td3_fields(Td3Config& c, const std::string& p) {
+  return {
+      {p + "hidden_sizes", &c.hidden_sizes, "hidden layers of the actor and both critics (paper)"},
+      {p + "activation", &c.activation, "hidden activation: relu or tanh (paper: relu)"},
+      {p + "learning_rate", &c.learning_rate, "Adam step size, actor and critics (SB3, Spinning Up)"},
+      {p + "buffer_size", &c.buffer_size, "replay capacity in transitions (SB3, Spinning Up)"},
+      {p + "batch_size", &c.batch_size, "minibatch size (Spinning Up, SB2; SB3 256)"},
+      {p + "learning_starts", &c.learning_starts, "steps of uniform random actions before learning"},
+      {p + "tau", &c.tau, "Polyak factor of the target networks (SB3)"},
+      {p + "gamma", &c.gamma, "discount factor (SB3)"},
+      {p + "exploration_noise", &c.exploration_noise, "std of the Gaussian action noise (paper)"},
+      {p + "target_noise", &c.target_noise, "std of the target policy smoothing noise (SB3)"},
+      {p + "target_noise_clip", &c.target_noise_clip, "target noise clipped to +-this (SB3)"},
+      {p + "policy_delay", &c.policy_delay, "critic updates per actor and target update (SB3)"},
+      {p + "train_freq", &c.train_freq, "environment steps between updates (SB3)"},
+      {p + "gradient_steps", &c.gradient_steps, "gradient steps per update (SB3)"},
+      {p + "normalize_obs", &c.normalize_obs, "running mean/std observation normalisation"},
+      {p + "reward_scale", &c.reward_scale, "rewards are multiplied by this in the TD target"},
+  };
+}
+
+Td3Agent::Td3Agent(const Td3Config& c, nn::Index D, nn::Index A, std::uint64_t seed)
+    : c_(c), D_(D), A_(A),
+      actor_({D, to_sizes(c.hidden_sizes), A, hidden_activation(c.activation), nn::Activation::kTanh}),
+      actor_target_(actor_.def()),
+      q1_(D, A, to_sizes(c.hidden_sizes), hidden_activation(c.activation)), q2_(q1_), q1_target_(q1_), q2_target_(q1_),
+      actor_opt_({c.learning_rate}, {actor_.param_block()}),
+      critic_opt_({c.learning_rate}, {q1_.param_block(), q2_.param_block()}),
+      replay_(c.buffer_size, D, A), rng_(seed), last_actor_loss_(std::numeric_limits<double>::quiet_NaN()) {
+  norm_ = ObsNormalizer(static_cast<std::size_t>(D), c.normalize_obs);
+  // ---- initialisation: torch.nn.Linear's default (kept by SB3), targets = copies ----------
+  nn::init_pytorch_default(actor_, rng_);
+  nn::init_pytorch_default(q1_.net(), rng_);
+  nn::init_pytorch_default(q2_.net(), rng_);
+  actor_target_ = actor_;
+  q1_target_ = q1_;
+  q2_target_ = q2_;
+}
+
+void Td3Agent::act(const nn::Matrix& obs, nn::Matrix& actions) {
+  actions.resize(A_, obs.cols());
+  if (steps_ < c_.learning_starts) {  // warm-up: uniform random actions
+    nn::fill_uniform<float>(actions, rng_, -1.0, 1.0);
+    return;
+  }
+  norm_.normalize(obs, x_);
+  actions = actor_.forward(x_);
+  for (nn::Index j = 0; j < actions.cols(); ++j)
+    for (nn::Index i = 0; i < A_; ++i)
+      actions(i, j) = std::clamp(actions(i, j) + static_cast<float>(c_.exploration_noise * nn::standard_normal(rng_)),
+                                 -1.0f, 1.0f);
+}
+
+void Td3Agent::observe(const StepBatch& s) {
+  for (nn::Index i = 0; i < s.obs.cols(); ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    replay_.add({s.obs.col(i).data(), static_cast<std::size_t>(D_)}, {s.actions.col(i).data(), static_cast<std::size_t>(A_)},
+                s.rewards[k] * c_.reward_scale, {s.final_obs.col(i).data(), static_cast<std::size_t>(D_)},
+                s.terminated[k] != 0);
+    ++steps_;
+  }
+  if (steps_ >= c_.learning_starts && steps_ % c_.train_freq == 0)
+    for (std::int64_t g = 0; g < c_.gradient_steps; ++g) update();
+}
+
+void Td3Agent::update() {
+  // ---- a minibatch, normalised with the current statistics -------------------------------
+  replay_.sample(c_.batch_size, rng_, batch_);
+  norm_.normalize(batch_.obs, obs_n_);
+  norm_.normalize(batch_.next_obs, next_n_);
+  const nn::Index B = c_.batch_size;
+
+  // ---- TD target with target policy smoothing and the smaller of the target critics -------
+  next_a_ = actor_target_.forward(next_n_);
+  for (nn::Index j = 0; j < B; ++j)
+    for (nn::Index i = 0; i < A_; ++i) {
+      const double noise = std::clamp(c_.target_noise * nn::standard_normal(rng_), -c_.target_noise_clip,
+                                      c_.target_noise_clip);
+      next_a_(i, j) = std::clamp(next_a_(i, j) + static_cast<float>(noise), -1.0f, 1.0f);
+    }
+  const auto q1_next = q1_target_.forward(next_n_, next_a_);
+  const auto q2_next = q2_target_.forward(next_n_, next_a_);
+  y_.resize(B);
+  for (nn::Index j = 0; j < B; ++j)
+    y_(j) = batch_.rewards(j) + static_cast<float>(c_.gamma) * (1.0f - batch_.dones(j)) * std::min(q1_next(j), q2_next(j));
+
+  // ---- both critics regress onto y (one optimiser over both, as SB3) ---------------------
+  const double critic_loss = nn::critic_loss<float>(q1_, obs_n_, batch_.actions, y_) +
+                             nn::critic_loss<float>(q2_, obs_n_, batch_.actions, y_);
+  const double q_mean = q1_.q().cast<double>().mean();
+  critic_opt_.step();
+
+  // ---- delayed policy update and Polyak averaging of all three targets (easy to miss:
+  //      the targets move only on these steps) ---------------------------------------------
+  if (++updates_ % c_.policy_delay == 0) {
+    last_actor_loss_ = nn::td3_actor_loss<float>(actor_, q1_, obs_n_);
+    actor_opt_.step();
+    nn::polyak_update(q1_.net(), q1_target_.net(), c_.tau);
+    nn::polyak_update(q2_.net(), q2_target_.net(), c_.tau);
+    nn::polyak_update(actor_, actor_target_, c_.tau);
+  }
+  record_losses({critic_loss, last_actor_loss_, q_mean});
+}
+
+// ---- checkpoints ----------------------------------------------------------------------------
+void Td3Agent::save(Archive& ar) {
+  ar.put_tensors(actor_.tensors("td3.actor."));
+  ar.put_tensors(actor_target_.tensors("td3.actor_target."));
+  ar.put_tensors(q1_.tensors("td3.q1."));
+  ar.put_tensors(q2_.tensors("td3.q2."));
+  ar.put_tensors(q1_target_.tensors("td3.q1_target."));
+  ar.put_tensors(q2_target_.tensors("td3.q2_target."));
+  ar.put_tensors(actor_opt_.state_tensors("td3.actor_opt."));
+  ar.put_tensors(critic_opt_.state_tensors("td3.critic_opt."));
+  replay_.save(ar, "td3.replay.");
+  save_common(ar);
+  ar.meta["td3"] = {{"rng", rng_state(rng_)}, {"steps", steps_}, {"updates", updates_},
+                    {"actor_opt_t", actor_opt_.step_count()}, {"critic_opt_t", critic_opt_.step_count()},
+                    {"last_actor_loss", last_actor_loss_}};
+}
+
+void Td3Agent::load(const Archive& ar) {
+  ar.get_tensors(actor_.tensors("td3.actor."));
+  ar.get_tensors(actor_target_.tensors("td3.actor_target."));
+  ar.get_tensors(q1_.tensors("td3.q1."));
+  ar.get_tensors(q2_.tensors("td3.q2."));
+  ar.get_tensors(q1_target_.tensors("td3.q1_target."));
+  ar.get_tensors(q2_target_.tensors("td3.q2_target."));
+  ar.get_tensors(actor_opt_.state_tensors("td3.actor_opt."));
+  ar.get_tensors(critic_opt_.state_tensors("td3.critic_opt."));
+  replay_.load(ar, "td3.replay.");
+  load_common(ar);
+  const auto& m = ar.meta.at("td3");
+  set_rng_state(rng_, m.at("rng").get<std::string>(), ar.file());
+  steps_ = m.at("steps").get<std::int64_t>();
+  updates_ = m.at("updates").get<std::int64_t>();
+  actor_opt_.set_step_count(m.at("actor_opt_t").get<std::int64_t>());
+  critic_opt_.set_step_count(m.at("critic_opt_t").get<std::int64_t>());
+  last_actor_loss_ = m.at("last_actor_loss").is_null() ? std::numeric_limits<double>::quiet_NaN()
+                                                       : m.at("last_actor_loss").get<double>();
+}
+
+}  // namespace docksim::agents

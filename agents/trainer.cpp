@@ -1,0 +1,341 @@
+#include "trainer.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <deque>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "docksim/csv_io.h"
+#include "docksim/error.h"
+#include "docksim/random.h"
+
+namespace docksim::agents {
+
+namespace fs = std::filesystem;
+
+ConfigFields run_fields(RunConfig& c) {
+  TrainerConfig& t = c.train;
+  ConfigFields f = {
+      {"train.steps", &t.steps, "environment steps in total (paper: 1e5)"},
+      {"train.seed", &t.seed, "the run's seed"},
+      {"train.eval_every", &t.eval_every, "steps between deterministic evaluations (0: end only)"},
+      {"train.eval_episodes", &t.eval_episodes, "episodes per evaluation (paper: 10)"},
+      {"train.checkpoint_every", &t.checkpoint_every, "steps between checkpoints (0: end only)"},
+      {"train.recent_episodes", &t.recent_episodes, "episodes in the progress line's averages"},
+  };
+  for (auto& x : td3_fields(c.td3)) f.push_back(x);
+  for (auto& x : sac_fields(c.sac)) f.push_back(x);
+  for (auto& x : ppo_fields(c.ppo)) f.push_back(x);
+  return f;
+}
+
+nlohmann::json run_config_json(RunConfig c) {
+  nlohmann::json j = config_to_json(run_fields(c));
+  j["algo"] = c.algo;
+  return j;
+}
+
+namespace {
+
+const char* kCheckpoint = "checkpoint.npz";
+
+RunConfig config_from(const nlohmann::json& j, const std::string& where) {
+  RunConfig c;
+  if (!j.contains("algo")) throw LoadError({where, 0, 0}, "config.algo", "missing");
+  c.algo = j.at("algo").get<std::string>();
+  config_from_json(run_fields(c), j, where);
+  return c;
+}
+
+std::uint64_t episode_seed(std::uint64_t seed, int env, std::int64_t episode) {
+  return derive_seed(derive_seed(seed, 100 + static_cast<std::uint64_t>(env)), static_cast<std::uint64_t>(episode));
+}
+
+// A training environment's current episode: enough to rebuild it by replay.
+struct EnvSlot {
+  std::unique_ptr<TrainEnv> env;
+  std::int64_t episode = 0;          // index of the current episode of this env
+  std::vector<double> actions;       // every action of the current episode, flattened
+  double ret = 0;
+  std::int64_t length = 0;
+};
+
+std::string csv_number(double v) { return std::isfinite(v) ? format_double(v) : "nan"; }
+
+}  // namespace
+
+RunConfig read_run_config(const std::string& run_dir) {
+  const std::string path = (fs::path(run_dir) / kCheckpoint).string();
+  if (!fs::is_regular_file(path)) throw LoadError({path, 0, 0}, "", "no checkpoint to resume from");
+  const Archive ar = Archive::load(path);
+  return config_from(ar.meta.at("config"), path);
+}
+
+std::unique_ptr<Agent> make_agent(const RunConfig& c, nn::Index D, nn::Index A) {
+  const std::uint64_t seed = derive_seed(static_cast<std::uint64_t>(c.train.seed), 1);
+  if (c.algo == "td3") return std::make_unique<Td3Agent>(c.td3, D, A, seed);
+  if (c.algo == "sac") return std::make_unique<SacAgent>(c.sac, D, A, seed);
+  if (c.algo == "ppo") return std::make_unique<PpoAgent>(c.ppo, D, A, seed);
+  throw std::invalid_argument(fmt::format("unknown algorithm '{}' (expected td3, sac or ppo)", c.algo));
+}
+
+EvalResult evaluate(TrainEnv& env, PolicyNet& policy, int episodes, std::uint64_t seed) {
+  EvalResult e;
+  e.episodes = episodes;
+  std::vector<double> returns;
+  double steps_to_goal = 0, length = 0;
+  for (int k = 0; k < episodes; ++k) {
+    StepResult r = env.reset(k == 0 ? std::optional<std::uint64_t>(seed) : std::nullopt);
+    double ret = 0;
+    while (true) {
+      r = env.step(policy.act(r.obs));
+      ret += r.reward;
+      if (r.terminated || r.truncated) break;
+    }
+    returns.push_back(ret);
+    length += r.info.steps;
+    if (r.info.success) {
+      ++e.docked;
+      steps_to_goal += r.info.steps;
+    }
+  }
+  const double n = std::max(1, episodes);
+  for (double r : returns) e.mean_return += r / n;
+  for (double r : returns) e.std_return += (r - e.mean_return) * (r - e.mean_return);
+  e.std_return = returns.size() > 1 ? std::sqrt(e.std_return / (n - 1)) : 0.0;  // as summarize()
+  e.success_rate = e.docked / n;
+  e.mean_steps_to_goal = e.docked ? steps_to_goal / e.docked : std::numeric_limits<double>::quiet_NaN();
+  e.mean_length = length / n;
+  return e;
+}
+
+TrainResult train(const RunConfig& cfg, const TrainOptions& o) {
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  const TrainerConfig& tc = cfg.train;
+  const auto seed = static_cast<std::uint64_t>(tc.seed);
+  if (tc.steps < 1 || tc.eval_episodes < 1 || tc.eval_every < 0 || tc.checkpoint_every < 0)
+    throw std::invalid_argument("train.steps and train.eval_episodes must be >= 1, *_every >= 0");
+
+  // ---- environments and agent -------------------------------------------------------------
+  auto eval_env = o.make_env();
+  const Box obs_space = eval_env->observation_space(), act_space = eval_env->action_space();
+  for (std::size_t i = 0; i < act_space.size(); ++i)
+    if (act_space.low[i] != -1.0f || act_space.high[i] != 1.0f)
+      throw std::invalid_argument(fmt::format("action '{}' must range over [-1, 1] (got [{}, {}])", act_space.names[i],
+                                              act_space.low[i], act_space.high[i]));
+  const auto D = static_cast<nn::Index>(obs_space.size()), A = static_cast<nn::Index>(act_space.size());
+  std::unique_ptr<Agent> agent = make_agent(cfg, D, A);
+  const int N = agent->num_envs();
+  std::vector<EnvSlot> slots(static_cast<std::size_t>(N));
+  for (auto& s : slots) s.env = o.make_env();
+
+  // ---- state of the loop (all of it goes into checkpoints) --------------------------------
+  std::int64_t step = 0, episodes = 0;
+  double wall_before = 0;  // wall time of earlier processes of this run
+  std::deque<std::pair<double, double>> recent;  // (return, success) of the last episodes
+  EvalResult last_eval;
+  last_eval.success_rate = -1;
+  nn::Matrix obs(D, N), actions, final_obs(D, N), next_obs(D, N);
+
+  fs::create_directories(o.run_dir);
+  const std::string ckpt_path = (fs::path(o.run_dir) / kCheckpoint).string();
+  const std::string train_log_path = (fs::path(o.run_dir) / "train_log.csv").string();
+  const std::string eval_log_path = (fs::path(o.run_dir) / "eval_log.csv").string();
+  const nlohmann::json config_json = run_config_json(cfg);
+
+  std::ofstream train_log, eval_log;
+  if (o.resume) {
+    // ---- resume: checkpoint, logs cut back, episodes replayed -----------------------------
+    const Archive ar = Archive::load(ckpt_path);
+    nlohmann::json recorded = ar.meta.at("config"), now = config_json;
+    recorded.erase("train.steps");
+    now.erase("train.steps");
+    if (recorded != now)
+      for (auto& [k, v] : now.items())
+        if (!recorded.contains(k) || recorded[k] != v)
+          throw LoadError({ckpt_path, 0, 0}, k, fmt::format("differs from the checkpoint's configuration (got {}, expected {})",
+                                                            v.dump(), recorded.contains(k) ? recorded[k].dump() : "none"));
+    const std::string recorded_sha = ar.meta.value("scenario_sha256", "");
+    if (!recorded_sha.empty() && recorded_sha != o.scenario_sha256)
+      throw LoadError({ckpt_path, 0, 0}, "scenario",
+                      fmt::format("the run was trained on another scenario file content (sha256 {}, now {} for {})",
+                                  recorded_sha.substr(0, 12), o.scenario_sha256.substr(0, 12), o.scenario_file));
+    const auto& m = ar.meta.at("trainer");
+    step = m.at("step").get<std::int64_t>();
+    episodes = m.at("episodes").get<std::int64_t>();
+    wall_before = m.at("wall_time_s").get<double>();
+    for (const auto& r : m.at("recent")) recent.emplace_back(r[0].get<double>(), r[1].get<double>());
+    last_eval.success_rate = m.at("eval_success").get<double>();
+    for (const auto& [path, key] : {std::pair{train_log_path, "train_log_bytes"}, {eval_log_path, "eval_log_bytes"}}) {
+      const auto bytes = m.at(key).get<std::uintmax_t>();
+      if (!fs::is_regular_file(path) || fs::file_size(path) < bytes)
+        throw LoadError({path, 0, 0}, "", fmt::format("log shorter than at the checkpoint (expected {} bytes)", bytes));
+      fs::resize_file(path, bytes);
+    }
+    const nn::Matrix saved_obs = ar.get_matrix("trainer.obs");
+    for (int i = 0; i < N; ++i) {
+      EnvSlot& s = slots[static_cast<std::size_t>(i)];
+      const auto& e = m.at("envs").at(static_cast<std::size_t>(i));
+      s.episode = e.at("episode").get<std::int64_t>();
+      s.ret = e.at("return").get<double>();
+      s.length = e.at("length").get<std::int64_t>();
+      s.actions = ar.get_f64(fmt::format("trainer.env.{}.actions", i), static_cast<std::size_t>(s.length * A));
+      StepResult r = s.env->reset(episode_seed(seed, i, s.episode));
+      for (std::int64_t t = 0; t < s.length; ++t)
+        r = s.env->step(std::span<const double>(s.actions).subspan(static_cast<std::size_t>(t * A), static_cast<std::size_t>(A)));
+      for (nn::Index d = 0; d < D; ++d)
+        if (std::memcmp(&r.obs[static_cast<std::size_t>(d)], &saved_obs(d, i), sizeof(float)) != 0)
+          throw std::runtime_error(fmt::format("resume: replaying episode {} of environment {} gave another observation "
+                                               "({} is {} instead of {}): the environment is not deterministic",
+                                               s.episode, i, obs_space.names[static_cast<std::size_t>(d)],
+                                               r.obs[static_cast<std::size_t>(d)], saved_obs(d, i)));
+      obs.col(i) = saved_obs.col(i);
+    }
+    agent->load(ar);
+    train_log.open(train_log_path, std::ios::app);
+    eval_log.open(eval_log_path, std::ios::app);
+  } else {
+    // ---- fresh start ------------------------------------------------------------------------
+    {
+      AtomicFile f((fs::path(o.run_dir) / "config.json").string());
+      f.out() << nlohmann::json{{"config", config_json}, {"scenario", {{"file", o.scenario_file}, {"sha256", o.scenario_sha256}}}}.dump(1) << "\n";
+      f.commit();
+    }
+    train_log.open(train_log_path, std::ios::trunc);
+    train_log << "step,episode,return,length,success,steps_per_s,wall_time_s";
+    for (const auto& n : agent->loss_names()) train_log << "," << n;
+    train_log << "\n";
+    eval_log.open(eval_log_path, std::ios::trunc);
+    eval_log << "step,episodes,success_rate,mean_return,std_return,mean_steps_to_goal,mean_length\n";
+    for (int i = 0; i < N; ++i) {
+      const StepResult r = slots[static_cast<std::size_t>(i)].env->reset(episode_seed(seed, i, 0));
+      obs.col(i) = nn::ConstVecMap<float>(r.obs.data(), D);
+    }
+    agent->normalizer().update(obs);
+  }
+  if (!train_log || !eval_log) throw std::runtime_error("cannot write the logs in " + o.run_dir);
+
+  // ---- the pieces of the loop ---------------------------------------------------------------
+  const std::int64_t step0 = step;
+  auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
+  auto sps = [&] { return static_cast<double>(step - step0) / std::max(1e-9, elapsed()); };
+  auto export_policy = [&] {
+    PolicyFile p = agent->export_policy();
+    p.observation_space = obs_space;
+    p.action_space = act_space;
+    p.scenario_file = o.scenario_file;
+    p.scenario_sha256 = o.scenario_sha256;
+    p.training = {{"seed", tc.seed}, {"steps", step}, {"config", config_json}};
+    return p;
+  };
+  auto run_eval = [&] {
+    PolicyNet policy(export_policy());
+    last_eval = evaluate(*eval_env, policy, static_cast<int>(tc.eval_episodes), derive_seed(seed, 2));
+    last_eval.step = step;
+    const EvalResult& e = last_eval;
+    eval_log << step << "," << e.episodes << "," << csv_number(e.success_rate) << "," << csv_number(e.mean_return) << ","
+             << csv_number(e.std_return) << "," << csv_number(e.mean_steps_to_goal) << "," << csv_number(e.mean_length)
+             << "\n";
+  };
+  auto checkpoint = [&] {
+    train_log.flush();
+    eval_log.flush();
+    Archive ar;
+    agent->save(ar);
+    nlohmann::json envs = nlohmann::json::array(), rec = nlohmann::json::array();
+    for (int i = 0; i < N; ++i) {
+      const EnvSlot& s = slots[static_cast<std::size_t>(i)];
+      envs.push_back({{"episode", s.episode}, {"return", s.ret}, {"length", s.length}});
+      ar.put_f64(fmt::format("trainer.env.{}.actions", i), s.actions);
+    }
+    for (const auto& [r, s] : recent) rec.push_back({r, s});
+    ar.put_matrix("trainer.obs", obs);
+    ar.meta["config"] = config_json;
+    ar.meta["scenario_sha256"] = o.scenario_sha256;
+    ar.meta["trainer"] = {{"step", step}, {"episodes", episodes}, {"wall_time_s", wall_before + elapsed()},
+                          {"envs", envs}, {"recent", rec}, {"eval_success", last_eval.success_rate},
+                          {"train_log_bytes", fs::file_size(train_log_path)},  // flushed above
+                          {"eval_log_bytes", fs::file_size(eval_log_path)}};
+    save_policy((fs::path(o.run_dir) / "policy.npz").string(), export_policy());
+    ar.save(ckpt_path);
+  };
+  auto report = [&] {
+    if (!o.on_progress) return;
+    TrainProgress p{step, tc.steps, episodes, wall_before + elapsed(), sps(), 0, 0, last_eval.success_rate};
+    for (const auto& [r, s] : recent) {
+      p.recent_return += r / static_cast<double>(recent.size());
+      p.recent_success += s / static_cast<double>(recent.size());
+    }
+    o.on_progress(p);
+  };
+  auto crossed = [&](std::int64_t every, std::int64_t before) { return every > 0 && step / every != before / every; };
+
+  // ---- the loop: act, step every env (episodes end and restart here), learn ---------------
+  std::vector<double> rewards(static_cast<std::size_t>(N));
+  std::vector<std::uint8_t> terminated(static_cast<std::size_t>(N)), truncated(static_cast<std::size_t>(N));
+  std::vector<double> a(static_cast<std::size_t>(A));
+  double last_report = elapsed();
+  report();
+  bool evaluated_now = false, checkpointed_now = false;
+  while (step < tc.steps) {
+    agent->act(obs, actions);
+    const std::int64_t before = step;
+    step += N;
+    for (int i = 0; i < N; ++i) {
+      EnvSlot& s = slots[static_cast<std::size_t>(i)];
+      for (nn::Index k = 0; k < A; ++k) a[static_cast<std::size_t>(k)] = static_cast<double>(actions(k, i));
+      const StepResult r = s.env->step(a);
+      s.actions.insert(s.actions.end(), a.begin(), a.end());
+      s.ret += r.reward;
+      ++s.length;
+      rewards[static_cast<std::size_t>(i)] = r.reward;
+      terminated[static_cast<std::size_t>(i)] = r.terminated;
+      truncated[static_cast<std::size_t>(i)] = r.truncated;
+      final_obs.col(i) = nn::ConstVecMap<float>(r.obs.data(), D);
+      next_obs.col(i) = final_obs.col(i);
+      if (!r.terminated && !r.truncated) continue;
+      // ---- an episode ended: log it, start the next seeded one -----------------------------
+      ++episodes;
+      train_log << step << "," << episodes << "," << csv_number(s.ret) << "," << s.length << "," << int(r.info.success)
+                << "," << csv_number(sps()) << "," << csv_number(wall_before + elapsed());
+      for (double v : agent->take_losses()) train_log << "," << csv_number(v);
+      train_log << "\n";
+      recent.emplace_back(s.ret, r.info.success ? 1.0 : 0.0);
+      while (static_cast<std::int64_t>(recent.size()) > tc.recent_episodes) recent.pop_front();
+      s.actions.clear();
+      s.ret = 0;
+      s.length = 0;
+      const StepResult r0 = s.env->reset(episode_seed(seed, i, ++s.episode));
+      next_obs.col(i) = nn::ConstVecMap<float>(r0.obs.data(), D);
+    }
+    agent->normalizer().update(next_obs);
+    agent->observe({obs, actions, rewards, terminated, truncated, final_obs, next_obs});
+    obs = next_obs;
+    evaluated_now = crossed(tc.eval_every, before);
+    if (evaluated_now) run_eval();
+    checkpointed_now = crossed(tc.checkpoint_every, before);
+    if (checkpointed_now) checkpoint();
+    if (elapsed() - last_report >= 0.5) {
+      last_report = elapsed();
+      report();
+    }
+  }
+  // ---- the end: a checkpoint and a final evaluation unless this step just had them. The
+  //      off-schedule evaluation row comes after the checkpoint, so a resumed run drops it
+  //      and its logs stay those of an uninterrupted run. -----------------------------------
+  if (step > step0) {
+    if (!checkpointed_now) checkpoint();
+    if (!evaluated_now) run_eval();
+    eval_log.flush();
+  }
+  report();
+  return {step, episodes, wall_before + elapsed(), sps(), last_eval};
+}
+
+}  // namespace docksim::agents

@@ -1,0 +1,96 @@
+// docksim agents — the training loop shared by TD3, SAC and PPO: environment stepping with
+// seeded episodes, logging, periodic deterministic evaluation, atomic checkpoints, resume.
+//
+// Seeds (docksim/random.h derive_seed): the agent's RNG from (seed, 1); episode e of training
+// environment i is reset with derive_seed(derive_seed(seed, 100 + i), e); every evaluation
+// resets its first episode with derive_seed(seed, 2) and continues (the same episodes each time,
+// the semantics of `docksim run`).
+//
+// RUN_DIR/
+//   config.json     the full configuration (every key) and the scenario
+//   train_log.csv   one row per finished training episode: step,episode,return,length,success,
+//                   steps_per_s,wall_time_s, then the algorithm's losses (means over the updates
+//                   since the last row; repeated when none ran)
+//   eval_log.csv    step,episodes,success_rate,mean_return,std_return,mean_steps_to_goal,mean_length
+//   checkpoint.npz  everything needed to continue bit-identically (written atomically every
+//                   train.checkpoint_every steps and at the end); policy.npz alongside it
+//   policy.npz      the latest deterministic policy (policy_file.h)
+// Resume (TrainOptions::resume): the logs are cut back to their length at the checkpoint, each
+// environment's current episode is replayed from its seeded reset with the recorded actions
+// (and its observation checked bit for bit), the agent's state is loaded. The continuation is
+// bit-identical to an uninterrupted run with the same build, except the wall-clock columns.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "agent.h"
+#include "config.h"
+#include "ppo.h"
+#include "sac.h"
+#include "td3.h"
+#include "train_env.h"
+
+namespace docksim::agents {
+
+struct TrainerConfig {
+  std::int64_t steps = 100000;          // environment steps in total (paper: 1e5)
+  std::int64_t seed = 0;                // the run's seed (see above)
+  std::int64_t eval_every = 5000;       // steps between deterministic evaluations (0: at the end only)
+  std::int64_t eval_episodes = 10;      // episodes per evaluation (paper: 10)
+  std::int64_t checkpoint_every = 10000;  // steps between checkpoints (0: at the end only)
+  std::int64_t recent_episodes = 20;    // window of the progress line's return and success rate
+};
+
+struct RunConfig {
+  std::string algo = "td3";             // td3, sac or ppo
+  TrainerConfig train;
+  Td3Config td3;
+  SacConfig sac;
+  PpoConfig ppo;
+};
+// Every key: train.*, td3.*, sac.*, ppo.* ("algo" is separate).
+ConfigFields run_fields(RunConfig& c);
+nlohmann::json run_config_json(RunConfig c);
+// The configuration recorded in RUN_DIR/checkpoint.npz (LoadError if there is none).
+RunConfig read_run_config(const std::string& run_dir);
+
+std::unique_ptr<Agent> make_agent(const RunConfig& c, nn::Index obs_size, nn::Index action_size);
+
+struct EvalResult {
+  std::int64_t step = 0;
+  int episodes = 0, docked = 0;
+  double success_rate = 0, mean_return = 0, std_return = 0;
+  double mean_steps_to_goal = 0;  // over successful episodes (NaN if none)
+  double mean_length = 0;
+};
+// Deterministic episodes of `policy`: the first reset with `seed`, the others continuing.
+EvalResult evaluate(TrainEnv& env, PolicyNet& policy, int episodes, std::uint64_t seed);
+
+struct TrainProgress {
+  std::int64_t step = 0, total = 0, episodes = 0;
+  double elapsed_s = 0, steps_per_s = 0;   // steps/s over this process's part of the run
+  double recent_return = 0, recent_success = 0;  // over the last recent_episodes episodes
+  double eval_success = -1;                // the last evaluation's success rate (-1: none yet)
+};
+
+struct TrainOptions {
+  EnvFactory make_env;
+  std::string run_dir;
+  bool resume = false;
+  std::string scenario_file, scenario_sha256;  // recorded in config.json and policy files
+  std::function<void(const TrainProgress&)> on_progress;  // about twice a second, and at the end
+};
+
+struct TrainResult {
+  std::int64_t steps = 0, episodes = 0;
+  double wall_time_s = 0;   // of the whole run, resumed parts included
+  double steps_per_s = 0;   // of this process
+  EvalResult last_eval;
+};
+
+TrainResult train(const RunConfig& config, const TrainOptions& options);
+
+}  // namespace docksim::agents

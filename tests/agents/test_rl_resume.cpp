@@ -1,0 +1,198 @@
+// Checkpoints and resume: a run of 2N steps straight and a run of N steps resumed to 2N give
+// bit-identical policies and logs (wall-clock columns aside) for TD3, SAC and PPO, with the
+// checkpoint mid-episode (and, for PPO, mid-rollout); a checkpoint loads into a fresh agent and
+// saves back to the same bytes; resume refuses a changed configuration. On the docking task:
+// an episode replays bit for bit (what mid-episode resume relies on), and TD3 resumes exactly.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "docksim/error.h"
+#include "docksim/scenario.h"
+#include "rl_test_util.h"
+
+namespace docksim::agents {
+namespace {
+
+using testing::read_text;
+using testing::small_config;
+using testing::TempDir;
+using testing::train_toy;
+
+// The CSV without the columns named in `drop` (the wall-clock ones).
+std::string strip_columns(const std::string& csv, const std::vector<std::string>& drop) {
+  std::istringstream in(csv);
+  std::string line, out;
+  std::vector<bool> keep;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+    if (keep.empty())
+      for (const auto& c : cells) keep.push_back(std::find(drop.begin(), drop.end(), c) == drop.end());
+    for (std::size_t i = 0; i < cells.size(); ++i)
+      if (i < keep.size() && keep[i]) out += cells[i] + ",";
+    out += "\n";
+  }
+  return out;
+}
+
+void expect_same_runs(const std::string& a, const std::string& b) {
+  EXPECT_EQ(read_text(a + "/policy.npz"), read_text(b + "/policy.npz")) << "final policies differ";
+  const std::vector<std::string> wall = {"steps_per_s", "wall_time_s"};
+  const std::string la = strip_columns(read_text(a + "/train_log.csv"), wall);
+  EXPECT_GT(std::count(la.begin(), la.end(), '\n'), 10);
+  EXPECT_EQ(la, strip_columns(read_text(b + "/train_log.csv"), wall));
+  EXPECT_EQ(read_text(a + "/eval_log.csv"), read_text(b + "/eval_log.csv"));
+}
+
+// Resume does not need learning: smaller networks than the learning tests, for the sanitizers.
+RunConfig tiny_config(const std::string& algo, std::int64_t steps, std::int64_t seed = 0) {
+  RunConfig c = small_config(algo, steps, seed);
+  c.td3.hidden_sizes = c.sac.hidden_sizes = c.ppo.hidden_sizes = {32};
+  c.td3.batch_size = c.sac.batch_size = 32;
+  return c;
+}
+
+void check_resume(const std::string& algo, std::int64_t n) {
+  TempDir a("straight"), b("resumed");
+  RunConfig c = tiny_config(algo, 2 * n, 3);
+  c.train.checkpoint_every = n;
+  c.train.eval_every = n / 2;
+  c.train.eval_episodes = 3;
+  train_toy(c, a.str());
+  RunConfig half = c;
+  half.train.steps = n;
+  train_toy(half, b.str());
+  // A killed process may have logged past its last checkpoint: resume cuts that off.
+  std::ofstream(b / "train_log.csv", std::ios::app) << "99999,1,0,0,0,0,0\n";
+  train_toy(c, b.str(), /*resume=*/true);
+  expect_same_runs(a.str(), b.str());
+}
+
+TEST(RlResume, Td3ResumeIsBitIdentical) { check_resume("td3", 700); }
+TEST(RlResume, Td3ResumedTwiceWithoutEvaluationsInBetweenIsBitIdentical) {
+  // The second checkpoint comes after a resume that wrote no evaluation row: the recorded log
+  // lengths must still be the files' lengths.
+  TempDir a("straight"), b("resumed");
+  RunConfig c = tiny_config("td3", 900, 5);
+  c.train.checkpoint_every = 300;
+  c.train.eval_every = 0;
+  c.train.eval_episodes = 2;
+  train_toy(c, a.str());
+  for (std::int64_t steps : {300, 600}) {
+    RunConfig part = c;
+    part.train.steps = steps;
+    train_toy(part, b.str(), steps > 300);
+  }
+  train_toy(c, b.str(), true);
+  expect_same_runs(a.str(), b.str());
+}
+TEST(RlResume, SacResumeIsBitIdentical) { check_resume("sac", 700); }
+TEST(RlResume, PpoResumeMidRolloutIsBitIdentical) { check_resume("ppo", 700); }  // rollouts of 512
+
+TEST(RlResume, SameSeedSameRunOtherSeedOtherRun) {
+  TempDir a("a"), b("b"), c("c");
+  train_toy(tiny_config("td3", 500, 1), a.str());
+  train_toy(tiny_config("td3", 500, 1), b.str());
+  train_toy(tiny_config("td3", 500, 2), c.str());
+  EXPECT_EQ(read_text(a / "policy.npz"), read_text(b / "policy.npz"));
+  EXPECT_NE(read_text(a / "policy.npz"), read_text(c / "policy.npz"));
+}
+
+TEST(RlResume, CheckpointLoadsIntoAFreshAgentAndSavesTheSameArrays) {
+  for (const std::string algo : {"td3", "sac", "ppo"}) {
+    TempDir dir(algo);
+    const RunConfig c = tiny_config(algo, 900);
+    train_toy(c, dir.str());
+    const Archive saved = Archive::load(dir / "checkpoint.npz");
+    auto agent = make_agent(c, 2, 2);
+    agent->load(saved);
+    Archive again;
+    agent->save(again);
+    again.save(dir / "again.npz");
+    const Archive back = Archive::load(dir / "again.npz");
+    int compared = 0;
+    for (const auto& a : read_npz(dir / "again.npz")) {
+      if (a.name == "meta") continue;
+      EXPECT_EQ(a.bytes, saved.get(a.name).bytes) << algo << " " << a.name;
+      ++compared;
+    }
+    EXPECT_GT(compared, 10) << algo;
+    EXPECT_EQ(back.meta.at(algo), saved.meta.at(algo)) << algo;
+    EXPECT_EQ(back.meta.at("agent"), saved.meta.at("agent")) << algo;
+  }
+}
+
+TEST(RlResume, RefusesAChangedConfigurationAndAMissingCheckpoint) {
+  TempDir dir("cfg");
+  RunConfig c = small_config("td3", 400);
+  train_toy(c, dir.str());
+  c.td3.batch_size = 32;
+  c.train.steps = 800;  // steps may change, batch_size may not
+  try {
+    train_toy(c, dir.str(), true);
+    ADD_FAILURE() << "resume accepted a changed td3.batch_size";
+  } catch (const LoadError& e) {
+    EXPECT_EQ(e.key_path(), "td3.batch_size");
+    EXPECT_NE(std::string(e.what()).find("got 32, expected 64"), std::string::npos) << e.what();
+  }
+  TempDir empty("none");
+  EXPECT_THROW(train_toy(small_config("td3", 10), empty.str(), true), LoadError);
+}
+
+// ---- the docking environment --------------------------------------------------------------
+std::shared_ptr<const ScenarioDef> paper_2d() {
+  static auto s = std::make_shared<const ScenarioDef>(load_scenario(std::string(DOCKSIM_SOURCE_DIR) + "/scenarios/paper-2d.yaml"));
+  return s;
+}
+
+TEST(RlResume, DockingEpisodesReplayBitForBitInAUsedOrFreshEnvironment) {
+  DockingTrainEnv used(paper_2d()), fresh(paper_2d());
+  nn::Rng rng(4);
+  std::vector<std::vector<double>> actions(60, std::vector<double>(3));
+  for (auto& a : actions)
+    for (auto& v : a) v = nn::uniform(rng, -1, 1);
+  for (int k = 0; k < 3; ++k) {  // history: whole episodes with other seeds
+    used.reset(100 + k);
+    for (const auto& a : actions) used.step(a);
+  }
+  StepResult ru = used.reset(7), rf = fresh.reset(7);
+  EXPECT_EQ(ru.obs, rf.obs);
+  for (const auto& a : actions) {
+    ru = used.step(a);
+    rf = fresh.step(a);
+    ASSERT_EQ(ru.obs, rf.obs);
+    ASSERT_EQ(ru.reward, rf.reward);
+  }
+}
+
+TEST(RlResume, Td3OnThePaperTaskResumesMidEpisodeBitIdentically) {
+  TempDir a("a"), b("b");
+  RunConfig c = small_config("td3", 240);
+  c.td3.hidden_sizes = {16};
+  c.td3.batch_size = 16;
+  c.td3.learning_starts = 50;
+  c.train.checkpoint_every = 120;
+  c.train.eval_every = 0;
+  c.train.eval_episodes = 1;
+  TrainOptions o;
+  o.make_env = docking_env_factory(paper_2d());
+  o.run_dir = a.str();
+  train(c, o);
+  RunConfig half = c;
+  half.train.steps = 120;
+  o.run_dir = b.str();
+  train(half, o);
+  const Archive ck = Archive::load(b / "checkpoint.npz");
+  EXPECT_GT(ck.meta.at("trainer").at("envs").at(0).at("length").get<int>(), 0) << "checkpoint not mid-episode";
+  o.resume = true;
+  train(c, o);
+  EXPECT_EQ(read_text(a / "policy.npz"), read_text(b / "policy.npz"));
+  const std::vector<std::string> wall = {"steps_per_s", "wall_time_s"};
+  EXPECT_EQ(strip_columns(read_text(a / "train_log.csv"), wall), strip_columns(read_text(b / "train_log.csv"), wall));
+}
+
+}  // namespace
+}  // namespace docksim::agents

@@ -1,0 +1,129 @@
+// docksim train — TD3, SAC or PPO on a scenario, with logs, evaluations, checkpoints, resume.
+// Configuration, later overriding earlier: the defaults (agents/td3.h, sac.h, ppo.h,
+// trainer.h) → --config FILE (YAML) → --set key=value ... → --algo/--steps/--seed.
+// With --resume the recorded configuration is the starting point instead of the defaults, and
+// only train.steps may end up different.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "commands.h"
+#include "docksim/error.h"
+#include "docksim/scenario.h"
+#include "nn/allocator.h"
+#include "progress.h"
+#include "sha256.h"
+#include "train_env.h"
+#include "trainer.h"
+
+namespace docksim::cli {
+
+namespace {
+
+struct TrainOptions {
+  std::string scenario = std::string(DOCKSIM_SOURCE_DIR) + "/scenarios/paper-2d.yaml";
+  std::string algo;
+  std::optional<std::int64_t> steps, seed;
+  std::string config;
+  std::vector<std::string> sets;
+  std::string out;
+  bool resume = false;
+  bool print_config = false;
+};
+
+std::string fmt_rate(double x) { return x < 0 ? "-" : fmt::format("{:.0f}%", 100.0 * x); }
+
+int train(const TrainOptions& o) {
+  agents::RunConfig cfg;
+  const agents::ConfigFields fields = agents::run_fields(cfg);
+  const std::string default_name = std::filesystem::path(o.scenario).stem().string();
+  auto run_dir = [&] {
+    return o.out.empty() ? fmt::format("runs/{}/{}/seed_{}", default_name, cfg.algo, cfg.train.seed) : o.out;
+  };
+  // ---- configuration ------------------------------------------------------------------------
+  if (o.resume) {
+    if (o.out.empty() && (o.algo.empty() || !o.seed))
+      throw std::invalid_argument("--resume needs --out RUN_DIR (or --algo and --seed to find the default one)");
+    if (!o.algo.empty()) cfg.algo = o.algo;
+    if (o.seed) cfg.train.seed = *o.seed;
+    cfg = agents::read_run_config(run_dir());
+  }
+  if (!o.config.empty()) {
+    agents::apply_yaml_file(fields, o.config, {"algo"});
+    if (const std::string a = agents::yaml_top_level(o.config, "algo"); !a.empty()) cfg.algo = a;
+  }
+  for (const auto& s : o.sets) agents::apply_assignment(fields, s);
+  if (!o.algo.empty()) cfg.algo = o.algo;
+  if (o.steps) cfg.train.steps = *o.steps;
+  if (o.seed) cfg.train.seed = *o.seed;
+  if (cfg.algo != "td3" && cfg.algo != "sac" && cfg.algo != "ppo")
+    throw std::invalid_argument(fmt::format("--algo: unknown algorithm '{}' (expected td3, sac or ppo)", cfg.algo));
+  if (o.print_config) {
+    std::printf("algo = %s\n%s", cfg.algo.c_str(), agents::config_text(fields).c_str());
+    return 0;
+  }
+
+  // ---- scenario and run ---------------------------------------------------------------------
+  auto scenario = std::make_shared<const ScenarioDef>(load_scenario(o.scenario));
+  for (const auto& w : scenario->warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  if (!o.resume && std::filesystem::exists(std::filesystem::path(run_dir()) / "checkpoint.npz"))
+    throw std::invalid_argument(fmt::format("{} already holds a training run: continue it with --resume, or remove it "
+                                            "or choose another --out to start afresh", run_dir()));
+  nn::tune_allocator();
+  agents::TrainOptions t;
+  t.make_env = agents::docking_env_factory(scenario);
+  t.run_dir = run_dir();
+  t.resume = o.resume;
+  t.scenario_file = scenario->file;
+  t.scenario_sha256 = agents::sha256_file(scenario->file);
+  std::unique_ptr<Progress> progress;
+  std::int64_t first = -1;
+  t.on_progress = [&](const agents::TrainProgress& p) {
+    if (!progress) {
+      first = p.step;
+      progress = std::make_unique<Progress>(o.resume ? fmt::format("train (resumed at {})", first) : "train",
+                                            std::max<long>(1, p.total - first));
+    }
+    progress->update(static_cast<long>(p.step - first),
+                     fmt::format("step {}/{}, {:.0f} steps/s, {} episodes, recent return {:.0f}, success {}, eval {}",
+                                 p.step, p.total, p.steps_per_s, p.episodes, p.recent_return,
+                                 fmt_rate(p.recent_success), fmt_rate(p.eval_success)));
+  };
+  std::printf("training %s on %s (%s), seed %lld, %lld steps -> %s\n", cfg.algo.c_str(), scenario->name.c_str(),
+              scenario->file.c_str(), static_cast<long long>(cfg.train.seed), static_cast<long long>(cfg.train.steps),
+              t.run_dir.c_str());
+  std::fflush(stdout);
+  const agents::TrainResult r = agents::train(cfg, t);
+  const auto& e = r.last_eval;
+  std::printf("\n%lld steps, %lld episodes, %.1f s wall clock (%.0f steps/s in this process)\n",
+              static_cast<long long>(r.steps), static_cast<long long>(r.episodes), r.wall_time_s, r.steps_per_s);
+  if (e.episodes > 0)
+    std::printf("evaluation at step %lld: docked %d/%d (%.0f%%), mean steps to goal %.1f, return %.1f +- %.1f\n",
+                static_cast<long long>(e.step), e.docked, e.episodes, 100.0 * e.success_rate, e.mean_steps_to_goal,
+                e.mean_return, e.std_return);
+  const auto abs = std::filesystem::absolute(t.run_dir).lexically_normal().string();
+  std::printf("wrote %s/{policy.npz,checkpoint.npz,train_log.csv,eval_log.csv,config.json}\n", abs.c_str());
+  return 0;
+}
+
+}  // namespace
+
+Action add_train(CLI::App& app) {
+  auto o = std::make_shared<TrainOptions>();
+  app.add_option("scenario", o->scenario, "Scenario file (default: the shipped scenarios/paper-2d.yaml)")
+      ->capture_default_str();
+  app.add_option("--algo", o->algo, "td3, sac or ppo (default: the config file's `algo`, else td3)");
+  app.add_option("--steps", o->steps, "Environment steps in total (train.steps; default 1e5)");
+  app.add_option("--seed", o->seed, "Seed of the run (train.seed; default 0)");
+  app.add_option("--config", o->config, "YAML file of configuration keys (see configs/ and --print-config)");
+  app.add_option("--set", o->sets, "Override one key, e.g. --set td3.batch_size=256 (repeatable)");
+  app.add_option("--out", o->out, "Run directory (default: runs/<scenario>/<algo>/seed_<seed>)");
+  app.add_flag("--resume", o->resume, "Continue the run in --out from its last checkpoint");
+  app.add_flag("--print-config", o->print_config, "Print every configuration key with its value and exit");
+  return [o] { return train(*o); };
+}
+
+}  // namespace docksim::cli
