@@ -75,6 +75,28 @@ TEST(RlCli, EvalOfADirectoryOfSeedsAggregatesWithABootstrapInterval) {
   EXPECT_TRUE(std::filesystem::exists(dir / "td3/seed_1/eval.json"));
 }
 
+// `docksim eval baseline` runs the classical controller under eval's protocol: the full protocol
+// from the scenario's seed is the episode sequence `docksim run` gives, episode for episode.
+TEST(RlCli, EvalOfTheBaselineMatchesDocksimRun) {
+  TempDir dir("baseline");
+  const std::string scenario = kSource + "/scenarios/paper-2d.yaml";
+  ASSERT_EQ(run("eval baseline --scenario " + scenario + " --protocol full --episodes 3 --out " + (dir / "eval"), dir), 0)
+      << read_text(dir / "err.txt");
+  ASSERT_EQ(run("run " + scenario + " --episodes 3 --out " + (dir / "run"), dir), 0) << read_text(dir / "err.txt");
+  const auto e = nlohmann::json::parse(read_text(dir / "eval/eval_full.json"))["runs"][0];
+  const auto r = nlohmann::json::parse(read_text(dir / "run/summary.json"))["per_episode"];
+  EXPECT_EQ(e["algorithm"], "baseline");
+  ASSERT_EQ(e["records"].size(), 3u);
+  ASSERT_EQ(r.size(), 3u);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_EQ(e["records"][k]["steps"], r[k]["steps"]) << k;
+    EXPECT_EQ(e["records"][k]["return"], r[k]["return"]) << k;
+    EXPECT_EQ(e["records"][k]["success"], r[k]["success"]) << k;
+  }
+  EXPECT_EQ(run("eval baseline", dir), 2) << "the baseline without --scenario";
+  EXPECT_NE(read_text(dir / "err.txt").find("give --scenario"), std::string::npos) << read_text(dir / "err.txt");
+}
+
 TEST(RlCli, ShippedConfigsParse) {
   TempDir dir("configs");
   for (const auto& e : std::filesystem::directory_iterator(kSource + "/configs")) {

@@ -6,6 +6,8 @@
 // 95% bootstrap confidence interval (agents/eval_stats.h, rliable style). Writes eval.json and
 // eval.md (paper protocol; eval_full.json / eval_full.md for the full one) into each run
 // directory, and the aggregate into --out (default: the directory of seed_* runs given).
+// "baseline" (with --scenario) evaluates the classical controller under the same protocol.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -19,7 +21,8 @@
 #include "docksim/error.h"
 #include "docksim/scenario.h"
 #include "eval_stats.h"
-#include "policy_controller.h"
+#include "controllers.h"
+#include "policy_file.h"
 #include "rollout.h"
 
 namespace docksim::cli {
@@ -42,6 +45,7 @@ struct PolicyRef {
 };
 
 std::vector<PolicyRef> expand(const std::string& arg, std::string& group_dir) {
+  if (is_baseline(arg) && !fs::exists(arg)) return {{arg, "", "baseline"}};
   if (fs::is_regular_file(arg)) return {{arg, "", fs::path(arg).filename().string()}};
   if (!fs::is_directory(arg)) throw LoadError({arg, 0, 0}, "", "no such policy file or run directory");
   if (fs::is_regular_file(fs::path(arg) / "policy.npz"))
@@ -124,6 +128,8 @@ int eval(const EvalOptions& o) {
   if (refs.size() > 1 && o.inputs.size() > 1) group_dir.clear();
   std::string scenario_path = o.scenario;
   if (scenario_path.empty()) {
+    if (is_baseline(refs[0].policy))
+      throw std::invalid_argument("the baseline needs a scenario: give --scenario");
     scenario_path = agents::load_policy(refs[0].policy).scenario_file;
     if (scenario_path.empty() || !fs::is_regular_file(scenario_path))
       throw LoadError({refs[0].policy, 0, 0}, "scenario", "the policy's scenario file is not available: give --scenario");
@@ -138,8 +144,9 @@ int eval(const EvalOptions& o) {
   std::vector<PolicyEval> evals;
   for (const auto& ref : refs) {
     DockingEnv env(scenario);
-    auto controller = agents::load_policy_controller(ref.policy, env);
-    PolicyEval e{ref, controller->file().algorithm, {}, {}};
+    std::string algorithm;
+    auto controller = make_controller(ref.policy, env, &algorithm);
+    PolicyEval e{ref, algorithm, {}, {}};
     for (int r = 0; r < runs; ++r)
       for (int k = 0; k < per_run; ++k) {
         auto rec = agents::run_episode(env, *controller, k == 0 ? std::optional<std::uint64_t>(seed + r) : std::nullopt);
@@ -151,8 +158,11 @@ int eval(const EvalOptions& o) {
   }
 
   // ---- aggregate over runs: IQM and bootstrap CI of each per-run figure --------------------
+  // (only over runs of one algorithm: an IQM across PPO and TD3, or the baseline, means nothing)
   json agg;
-  if (evals.size() > 1) {
+  const bool one_algorithm = std::all_of(evals.begin(), evals.end(),
+                                         [&](const PolicyEval& e) { return e.algorithm == evals[0].algorithm; });
+  if (evals.size() > 1 && one_algorithm) {
     auto ci = [&](auto get, std::uint64_t stream) {
       std::vector<double> x;
       for (const auto& e : evals) x.push_back(get(e.s));
@@ -196,7 +206,8 @@ int eval(const EvalOptions& o) {
 
 Action add_eval(CLI::App& app) {
   auto o = std::make_shared<EvalOptions>();
-  app.add_option("runs", o->inputs, "Policy files, run directories, or directories of seed_* run directories")
+  app.add_option("runs", o->inputs,
+                 "Policy files, run directories, directories of seed_* run directories, or 'baseline' (with --scenario)")
       ->required();
   app.add_option("--scenario", o->scenario, "Scenario (default: the one recorded in the first policy)");
   app.add_option("--protocol", o->protocol, "paper (2 runs x 5 episodes) or full (--episodes)")->capture_default_str();

@@ -5,9 +5,8 @@
 
 #include <fmt/format.h>
 
-#include "baseline/los_pid.h"
-#include "policy_controller.h"
 #include "commands.h"
+#include "controllers.h"
 #include "docksim/error.h"
 #include "docksim/scene_builder.h"
 #include "progress.h"
@@ -26,17 +25,6 @@ struct RunOptions {
   std::string out;
   bool snapshots = false;
 };
-
-std::unique_ptr<agents::Controller> make_controller(const std::string& name, const DockingEnv& env) {
-  if (name == "baseline") return std::make_unique<agents::BaselineController>(env);
-  // A trained policy: a policy file (.npz), or a training run directory holding policy.npz.
-  const std::filesystem::path p(name);
-  if (std::filesystem::is_directory(p) && std::filesystem::is_regular_file(p / "policy.npz"))
-    return agents::load_policy_controller((p / "policy.npz").string(), env);
-  if (std::filesystem::exists(p) || p.extension() == ".npz") return agents::load_policy_controller(name, env);
-  throw LoadError({name, 0, 0}, "--controller",
-                  "unknown controller (expected 'baseline', a policy file or a training run directory)");
-}
 
 void print_table(const std::vector<agents::EpisodeRecord>& recs, const agents::RunSummary& s) {
   if (recs.size() <= 20) {
@@ -97,7 +85,9 @@ Action add_run(CLI::App& app) {
   auto o = std::make_shared<RunOptions>();
   app.add_option("scenario", o->scenario, "Scenario file (default: the shipped scenarios/paper-2d.yaml)")
       ->capture_default_str();
-  app.add_option("--controller", o->controller, "baseline (LOS guidance + PID)")->capture_default_str();
+  app.add_option("--controller", o->controller,
+                 "baseline (LOS guidance + PID), a policy file (.npz from docksim train) or a training run directory")
+      ->capture_default_str();
   app.add_option("--episodes", o->episodes, "Number of episodes")->capture_default_str();
   app.add_option("--seed", o->seed, "Seed of the episode sequence (default: the scenario's seed)");
   app.add_option("--out", o->out, "Run directory (default: the scenario's outputs.dir)");

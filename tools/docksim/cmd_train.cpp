@@ -77,7 +77,12 @@ int train(const TrainOptions& o) {
   t.make_env = agents::docking_env_factory(scenario);
   t.run_dir = run_dir();
   t.resume = o.resume;
-  t.scenario_file = scenario->file;
+  // The policy records the scenario as a path relative to the working directory when it lies
+  // below it (so a policy trained in a checkout works in any other checkout), else absolute.
+  {
+    const auto rel = std::filesystem::path(scenario->file).lexically_proximate(std::filesystem::current_path());
+    t.scenario_file = !rel.empty() && *rel.begin() != ".." ? rel.string() : scenario->file;
+  }
   t.scenario_sha256 = agents::sha256_file(scenario->file);
   std::unique_ptr<Progress> progress;
   std::int64_t first = -1;
