@@ -20,6 +20,7 @@ add_executable(docksim_rl_tests
   test_rl_components.cpp
   test_rl_learning.cpp
   test_rl_resume.cpp
+  test_shipped_policy.cpp
 )
 target_compile_definitions(docksim_rl_tests PRIVATE
   DOCKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DOCKSIM_CLI="$<TARGET_FILE:docksim_cli>")
