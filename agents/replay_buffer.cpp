@@ -23,6 +23,16 @@ void ReplayBuffer::grow(std::int64_t n) {
   dones_.conservativeResize(cols);
 }
 
+std::int64_t ReplayBuffer::add(const StepBatch& s, double reward_scale) {
+  const auto D = static_cast<std::size_t>(s.obs.rows()), A = static_cast<std::size_t>(s.actions.rows());
+  for (nn::Index i = 0; i < s.obs.cols(); ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    add({s.obs.col(i).data(), D}, {s.actions.col(i).data(), A}, s.rewards[k] * reward_scale,
+        {s.final_obs.col(i).data(), D}, s.terminated[k] != 0);
+  }
+  return s.obs.cols();
+}
+
 void ReplayBuffer::add(std::span<const float> obs, std::span<const float> action, double reward,
                        std::span<const float> next_obs, bool terminated) {
   if (pos_ >= obs_.cols()) grow(pos_ + 1);

@@ -9,6 +9,7 @@
 #include <span>
 #include <string>
 
+#include "agent.h"
 #include "archive.h"
 #include "nn/random.h"
 #include "nn/tensor.h"
@@ -28,6 +29,9 @@ class ReplayBuffer {
   std::int64_t capacity() const { return capacity_; }
   void add(std::span<const float> obs, std::span<const float> action, double reward, std::span<const float> next_obs,
            bool terminated);
+  // Every environment's transition of one step (s, a, reward_scale · r, final s', terminated);
+  // returns how many were added.
+  std::int64_t add(const StepBatch& s, double reward_scale);
   void sample(nn::Index batch, nn::Rng& rng, ReplayBatch& out) const;
 
   // The filled part and the write position (storage grows as the buffer fills).

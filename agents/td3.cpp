@@ -72,13 +72,7 @@ void Td3Agent::act(const nn::Matrix& obs, nn::Matrix& actions) {
 }
 
 void Td3Agent::observe(const StepBatch& s) {
-  for (nn::Index i = 0; i < s.obs.cols(); ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    replay_.add({s.obs.col(i).data(), static_cast<std::size_t>(D_)}, {s.actions.col(i).data(), static_cast<std::size_t>(A_)},
-                s.rewards[k] * c_.reward_scale, {s.final_obs.col(i).data(), static_cast<std::size_t>(D_)},
-                s.terminated[k] != 0);
-    ++steps_;
-  }
+  steps_ += replay_.add(s, c_.reward_scale);
   if (steps_ >= c_.learning_starts && steps_ % c_.train_freq == 0)
     for (std::int64_t g = 0; g < c_.gradient_steps; ++g) update();
 }

@@ -2,26 +2,7 @@
 # CLI tests: run the docksim binary as a user does and check outputs and error messages.
 # Usage: DOCKSIM=path/to/docksim test_cli.sh REPO_ROOT
 set -u
-root=$1
-bin=${DOCKSIM:?set DOCKSIM to the docksim binary}
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-pass=0
-fail=0
-check() {  # check NAME CONDITION-EXIT-CODE
-  if [ "$2" = 0 ]; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: $1"; fi
-}
-# expect_error NAME EXPECTED_TEXT CMD...: exit status 2 and the text on stderr, nothing written
-expect_error() {
-  local name=$1 text=$2; shift 2
-  "$@" > "$tmp/out.txt" 2> "$tmp/err.txt"
-  local rc=$?
-  if [ $rc -ne 2 ]; then echo "FAIL: $name: exit status $rc, expected 2"; cat "$tmp/err.txt"; fail=$((fail + 1)); return; fi
-  if ! grep -qF -- "$text" "$tmp/err.txt"; then
-    echo "FAIL: $name: stderr lacks '$text':"; cat "$tmp/err.txt"; fail=$((fail + 1)); return
-  fi
-  pass=$((pass + 1))
-}
+source "$(dirname "$0")/lib.sh"
 
 veh="$root/assets/vehicles/deepleng.yaml"
 demo="$root/assets/actions/demo-maneuver.csv"
@@ -105,5 +86,4 @@ sed -e 's/  max_steps: 150 .*/  max_steps: -3/' -e "s|\.\./assets|$root/assets|"
 expect_error "bad scenario value" "bad_scenario.yaml:11:14: time.max_steps: out of range (got -3, expected >= 1)" \
   "$bin" validate "$tmp/bad_scenario.yaml"
 
-echo "cli: $pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish "cli"

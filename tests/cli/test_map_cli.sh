@@ -2,26 +2,7 @@
 # CLI tests of sensing: `docksim map` (outputs, every bad-input path) and the sonar columns of
 # `docksim run` trajectories. Usage: DOCKSIM=path/to/docksim test_map_cli.sh REPO_ROOT
 set -u
-root=$1
-bin=${DOCKSIM:?set DOCKSIM to the docksim binary}
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-pass=0
-fail=0
-check() {  # check NAME CONDITION-EXIT-CODE
-  if [ "$2" = 0 ]; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: $1"; fi
-}
-# expect_error NAME EXPECTED_TEXT CMD...: exit status 2 and the text on stderr
-expect_error() {
-  local name=$1 text=$2; shift 2
-  "$@" > "$tmp/out.txt" 2> "$tmp/err.txt"
-  local rc=$?
-  if [ $rc -ne 2 ]; then echo "FAIL: $name: exit status $rc, expected 2"; cat "$tmp/err.txt"; fail=$((fail + 1)); return; fi
-  if ! grep -qF -- "$text" "$tmp/err.txt"; then
-    echo "FAIL: $name: stderr lacks '$text':"; cat "$tmp/err.txt"; fail=$((fail + 1)); return
-  fi
-  pass=$((pass + 1))
-}
+source "$(dirname "$0")/lib.sh"
 voxels() { awk '/occupied voxels/ {print $3}' "$1"; }
 
 s2="$root/scenarios/sonar-2d.yaml"
@@ -105,5 +86,4 @@ check "the same seed gives the same noisy ranges" $?
 ! head -1 "$tmp/run_paper/episodes/episode_000.csv" | grep -q range_
 check "no range columns without sensors" $?
 
-echo "map cli: $pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish "map cli"

@@ -3,27 +3,8 @@
 # run as a user runs them with no display; PNG content is checked with tests/render/png_probe.py.
 # Usage: DOCKSIM=path/to/docksim test_render_cli.sh REPO_ROOT
 set -u
-root=$1
-bin=${DOCKSIM:?set DOCKSIM to the docksim binary}
+source "$(dirname "$0")/lib.sh"
 unset DISPLAY WAYLAND_DISPLAY
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-pass=0
-fail=0
-check() {  # check NAME CONDITION-EXIT-CODE
-  if [ "$2" = 0 ]; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: $1"; fi
-}
-# expect_error NAME EXPECTED_TEXT CMD...: exit status 2 and the text on stderr
-expect_error() {
-  local name=$1 text=$2; shift 2
-  "$@" > "$tmp/out.txt" 2> "$tmp/err.txt"
-  local rc=$?
-  if [ $rc -ne 2 ]; then echo "FAIL: $name: exit status $rc, expected 2"; cat "$tmp/err.txt"; fail=$((fail + 1)); return; fi
-  if ! grep -qF -- "$text" "$tmp/err.txt"; then
-    echo "FAIL: $name: stderr lacks '$text':"; cat "$tmp/err.txt"; fail=$((fail + 1)); return
-  fi
-  pass=$((pass + 1))
-}
 probe() { /usr/bin/python3 "$root/tests/render/png_probe.py" "$@"; }
 # check_size NAME FILE W H
 check_size() { [ "$(probe size "$2" 2>/dev/null)" = "$3 $4" ]; check "$1: $2 is $3x$4 (got $(probe size "$2" 2>&1))" $?; }
@@ -200,5 +181,4 @@ grep -q "# docksim report: paper-2d" "$tmp/train/report.md" && grep -q "No episo
   && grep -q "](figures/learning_curves.png)" "$tmp/train/report.md" && [ -s "$tmp/train/figures/learning_curves.png" ]
 check "training report: scenario named, curves drawn, no trajectories" $?
 
-echo "cli render: $pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish "cli render"
