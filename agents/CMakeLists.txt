@@ -2,9 +2,9 @@
 add_subdirectory(nn)            # Eigen neural-network core: docksim_nn
 
 # Controllers (the interface, the classical LOS + PID baseline) and episode rollouts.
-add_library(docksim_control STATIC baseline/los_pid.cpp rollout.cpp)
+add_library(docksim_control STATIC baseline/los_pid.cpp baseline/current_observer.cpp rollout.cpp episode_json.cpp)
 target_include_directories(docksim_control PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(docksim_control PUBLIC docksim)
+target_link_libraries(docksim_control PUBLIC docksim nlohmann_json::nlohmann_json)
 
 # Deep RL: TD3, SAC, PPO, their buffers, the training loop, policy files (numpy-readable .npz).
 find_package(ZLIB REQUIRED)

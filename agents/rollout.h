@@ -1,6 +1,7 @@
 // docksim — running episodes of a controller in an environment, and what they leave behind.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -18,9 +19,12 @@ struct EpisodeRecord {
   int steps = 0;
   double time = 0.0;          // [s] simulated
   double ret = 0.0;           // sum of rewards
-  int contacts = 0;
+  ContactQuality contact;     // contacts (contact_quality.h)
   double energy = 0.0;        // [N s]
   double final_distance = 0.0;
+  Vec3 final_nose = Vec3::Zero();   // [m] nose relative to the goal, station frame, at the end
+  bool inside_capture = false;      // the nose in the capture volume at the end
+  double arrival_speed = 0.0;       // [m/s] nose speed entering the success pose (NaN: not in it)
 };
 
 // Called after reset (step 0, action empty) and after every step with the action applied.
@@ -37,8 +41,14 @@ struct RunSummary {
   double mean_steps_to_goal = 0.0;   // over docked episodes (NaN if none)
   double mean_time_to_goal = 0.0;    // [s] over docked episodes
   double mean_return = 0.0, std_return = 0.0;
-  double mean_contacts = 0.0;
+  double mean_contacts = 0.0;        // contact onsets per episode
   int total_contacts = 0;
+  double mean_contact_time = 0.0;    // [s] per episode
+  double max_impulse = 0.0;          // [N s] the largest of all episodes
+  double mean_max_impulse = 0.0;     // [N s] mean over episodes of each one's largest
+  double mean_first_contact_speed = 0.0;  // [m/s] over episodes with a contact (NaN if none)
+  std::array<double, kContactZones> mean_by_zone{};  // onsets per episode, per ContactZone
+  double mean_arrival_speed = 0.0;   // [m/s] over docked episodes (NaN if none)
   double mean_energy = 0.0;          // [N s]
 };
 RunSummary summarize(const std::vector<EpisodeRecord>& records);

@@ -141,6 +141,9 @@ TrainResult train(const RunConfig& cfg, const TrainOptions& o) {
   std::deque<std::pair<double, double>> recent;  // (return, success) of the last episodes
   EvalResult last_eval;
   last_eval.success_rate = -1;
+  // The best periodic evaluation so far (success rate, then mean return): policy_best.npz.
+  double best_success = -1, best_return = -std::numeric_limits<double>::infinity();
+  std::int64_t best_step = -1;
   nn::Matrix obs(D, N), actions, final_obs(D, N), next_obs(D, N);
 
   fs::create_directories(o.run_dir);
@@ -172,6 +175,10 @@ TrainResult train(const RunConfig& cfg, const TrainOptions& o) {
     wall_before = m.at("wall_time_s").get<double>();
     for (const auto& r : m.at("recent")) recent.emplace_back(r[0].get<double>(), r[1].get<double>());
     last_eval.success_rate = m.at("eval_success").get<double>();
+    best_success = m.at("best_success").get<double>();
+    best_return = m.at("best_return").is_null() ? -std::numeric_limits<double>::infinity()
+                                                : m.at("best_return").get<double>();
+    best_step = m.at("best_step").get<std::int64_t>();
     for (const auto& [path, key] : {std::pair{train_log_path, "train_log_bytes"}, {eval_log_path, "eval_log_bytes"}}) {
       const auto bytes = m.at(key).get<std::uintmax_t>();
       if (!fs::is_regular_file(path) || fs::file_size(path) < bytes)
@@ -234,11 +241,24 @@ TrainResult train(const RunConfig& cfg, const TrainOptions& o) {
     p.training = {{"seed", tc.seed}, {"steps", step}, {"config", config_json}};
     return p;
   };
-  auto run_eval = [&] {
-    PolicyNet policy(export_policy());
+  // periodic: an evaluation on the train.eval_every schedule, the only ones that select
+  // policy_best.npz (the off-schedule final one is dropped by a resume, so it must not).
+  auto run_eval = [&](bool periodic) {
+    const PolicyFile pf = export_policy();
+    PolicyNet policy(pf);
     last_eval = evaluate(*eval_env, policy, static_cast<int>(tc.eval_episodes), derive_seed(seed, 2));
     last_eval.step = step;
     const EvalResult& e = last_eval;
+    if (periodic && (e.success_rate > best_success || (e.success_rate == best_success && e.mean_return > best_return))) {
+      best_success = e.success_rate;
+      best_return = e.mean_return;
+      best_step = step;
+      PolicyFile best = pf;
+      best.training["selected"] = {{"rule", "best periodic evaluation: success rate, then mean return"},
+                                   {"eval_success_rate", e.success_rate}, {"eval_mean_return", e.mean_return},
+                                   {"eval_episodes", e.episodes}, {"step", step}};
+      save_policy((fs::path(o.run_dir) / "policy_best.npz").string(), best);
+    }
     eval_log << step << "," << e.episodes << "," << csv_number(e.success_rate) << "," << csv_number(e.mean_return) << ","
              << csv_number(e.std_return) << "," << csv_number(e.mean_steps_to_goal) << "," << csv_number(e.mean_length)
              << "\n";
@@ -260,6 +280,9 @@ TrainResult train(const RunConfig& cfg, const TrainOptions& o) {
     ar.meta["scenario_sha256"] = o.scenario_sha256;
     ar.meta["trainer"] = {{"step", step}, {"episodes", episodes}, {"wall_time_s", wall_before + elapsed()},
                           {"envs", envs}, {"recent", rec}, {"eval_success", last_eval.success_rate},
+                          {"best_success", best_success},
+                          {"best_return", std::isfinite(best_return) ? nlohmann::json(best_return) : nlohmann::json(nullptr)},
+                          {"best_step", best_step},
                           {"train_log_bytes", fs::file_size(train_log_path)},  // flushed above
                           {"eval_log_bytes", fs::file_size(eval_log_path)}};
     save_policy((fs::path(o.run_dir) / "policy.npz").string(), export_policy());
@@ -318,7 +341,7 @@ TrainResult train(const RunConfig& cfg, const TrainOptions& o) {
     agent->observe({obs, actions, rewards, terminated, truncated, final_obs, next_obs});
     obs = next_obs;
     evaluated_now = crossed(tc.eval_every, before);
-    if (evaluated_now) run_eval();
+    if (evaluated_now) run_eval(true);
     checkpointed_now = crossed(tc.checkpoint_every, before);
     if (checkpointed_now) checkpoint();
     if (elapsed() - last_report >= 0.5) {
@@ -331,7 +354,7 @@ TrainResult train(const RunConfig& cfg, const TrainOptions& o) {
   //      and its logs stay those of an uninterrupted run. -----------------------------------
   if (step > step0) {
     if (!checkpointed_now) checkpoint();
-    if (!evaluated_now) run_eval();
+    if (!evaluated_now) run_eval(false);
     eval_log.flush();
   }
   report();

@@ -15,6 +15,9 @@
 //   checkpoint.npz  everything needed to continue bit-identically (written atomically every
 //                   train.checkpoint_every steps and at the end); policy.npz alongside it
 //   policy.npz      the latest deterministic policy (policy_file.h)
+//   policy_best.npz the policy of the best periodic evaluation (every train.eval_every steps, on
+//                   the evaluation starts, which training never uses): highest success rate, then
+//                   highest mean return; its training.selected says when and how it scored
 // Resume (TrainOptions::resume): the logs are cut back to their length at the checkpoint, each
 // environment's current episode is replayed from its seeded reset with the recorded actions
 // (and its observation checked bit for bit), the agent's state is loaded. The continuation is

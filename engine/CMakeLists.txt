@@ -19,8 +19,10 @@ add_library(docksim
   src/physics/physics_world.cpp
   src/mesh/mesh_loader.cpp
   src/station/station.cpp
+  src/station/station_geometry.cpp
   src/scenario/scenario_yaml.cpp
   src/scenario/scenario_checks.cpp
+  src/scenario/capture_checks.cpp
   src/scenario/map_yaml.cpp
   src/scenario/map_geometry.cpp
   src/scenario/scenario_map.cpp
@@ -28,6 +30,8 @@ add_library(docksim
   src/task/reward.cpp
   src/task/spawn.cpp
   src/task/env.cpp
+  src/task/contact_quality.cpp
+  src/task/success_tracker.cpp
   src/task/env_sensors.cpp
   src/task/vec_env.cpp
 )

@@ -26,7 +26,11 @@ station:
   docking:
     goal: [0.0, 0.0, 0.0]                          # nose at the station origin, heading +x
     region: {length: 3.5, half_angle_y: 0.4, half_angle_z: 0.3}
-    success: {x_range: [-1.0, 0.0], y_tolerance: 1.0, yaw_tolerance: 0.3}
+    # Docked = the nose in the bore (the capture volume: the funnel's 1.8 m tube, 10 mm inside
+    # its 0.17 m inner wall) with the heading within 0.3 rad. The station has
+    # walls, so the paper's open-water box (|y| <= 1 m) would also count a nose lying beside the tube.
+    capture_volume: {shape: cylinder, radius: 0.16, x_range: [-1.8, 0.0]}
+    success: {type: capture, yaw_tolerance: 0.3, hold_steps: 1}
 task:
   actuated: [surge, lat_rear, lat_front]           # the paper's 3 actions
   workspace: {x: [-9.0, 9.0], y: [-9.0, 9.0]}      # [m] nose, station frame

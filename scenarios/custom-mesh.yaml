@@ -18,7 +18,11 @@ station:
   docking:
     goal: [0.0, 0.0, 0.0]
     region: {length: 3.5, half_angle_y: 0.4}
-    success: {x_range: [-1.0, 0.0], y_tolerance: 1.0, yaw_tolerance: 0.3}
+    # Docked = the nose in the bore: the capture volume is the funnel's 1.8 m tube, 10 mm inside
+    # its 0.17 m inner wall, in the station frame (with your own mesh, give your bore or garage;
+    # `docksim validate` refuses a volume that cuts a wall or leaves the mesh).
+    capture_volume: {shape: cylinder, radius: 0.16, x_range: [-1.8, 0.0]}
+    success: {type: capture, yaw_tolerance: 0.3, hold_steps: 1}
 task:
   actuated: [surge, lat_rear, lat_front]
   workspace: {x: [-12.0, 10.0], y: [-10.0, 10.0]}

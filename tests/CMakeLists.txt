@@ -19,11 +19,13 @@ add_executable(docksim_tests
   test_scenario.cpp
   test_station_contacts.cpp
   test_reward.cpp
+  test_success.cpp
   test_env.cpp
   test_vec_env.cpp
 )
 target_compile_definitions(docksim_tests PRIVATE
   DOCKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DOCKSIM_CLI="$<TARGET_FILE:docksim_cli>")
+target_include_directories(docksim_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)  # internals under test
 target_link_libraries(docksim_tests PRIVATE docksim docksim_reference docksim_control nlohmann_json::nlohmann_json
   GTest::gtest_main)
 add_dependencies(docksim_tests docksim_cli)

@@ -69,16 +69,16 @@ TEST(Region, PyramidMembershipOnTheBoundary) {
 
 TEST(Region, SuccessBox) {
   DockingDef d;
-  EXPECT_TRUE(docking_success(d, Vec3(-1.0, 0.0, 0), 0.3, 0, Mode::kPlanar));   // every bound inclusive
-  EXPECT_TRUE(docking_success(d, Vec3(0.0, 0.0, 0), -0.3, 0, Mode::kPlanar));
-  EXPECT_FALSE(docking_success(d, Vec3(-1.0 - 1e-9, 0.0, 0), 0, 0, Mode::kPlanar));
-  EXPECT_FALSE(docking_success(d, Vec3(-0.5, 0.0, 0), 0.3 + 1e-9, 0, Mode::kPlanar));
-  EXPECT_FALSE(docking_success(d, Vec3(-0.5, 0.3, 0), 0, 0, Mode::kPlanar));   // |y| <= 0.5 tan .4 fails: outside triangle
-  EXPECT_TRUE(docking_success(d, Vec3(-0.9, 0.3, 0), 0, 0, Mode::kPlanar));
-  EXPECT_TRUE(docking_success(d, Vec3(-0.9, 0.0, 0.2), 0, 0.3, Mode::kSixDof));
-  EXPECT_FALSE(docking_success(d, Vec3(-0.9, 0.0, 0.2), 0, 0.31, Mode::kSixDof));  // pitch
-  EXPECT_TRUE(docking_success(d, Vec3(-0.9, 0.0, 0.27), 0, 0, Mode::kSixDof));   // 0.9 tan .3 = 0.2786: inside
-  EXPECT_FALSE(docking_success(d, Vec3(-0.9, 0.0, 0.28), 0, 0, Mode::kSixDof));  // outside the pyramid
+  EXPECT_TRUE(in_success_pose(d, Vec3(-1.0, 0.0, 0), 0.3, 0, Mode::kPlanar));   // every bound inclusive
+  EXPECT_TRUE(in_success_pose(d, Vec3(0.0, 0.0, 0), -0.3, 0, Mode::kPlanar));
+  EXPECT_FALSE(in_success_pose(d, Vec3(-1.0 - 1e-9, 0.0, 0), 0, 0, Mode::kPlanar));
+  EXPECT_FALSE(in_success_pose(d, Vec3(-0.5, 0.0, 0), 0.3 + 1e-9, 0, Mode::kPlanar));
+  EXPECT_FALSE(in_success_pose(d, Vec3(-0.5, 0.3, 0), 0, 0, Mode::kPlanar));   // |y| <= 0.5 tan .4 fails: outside triangle
+  EXPECT_TRUE(in_success_pose(d, Vec3(-0.9, 0.3, 0), 0, 0, Mode::kPlanar));
+  EXPECT_TRUE(in_success_pose(d, Vec3(-0.9, 0.0, 0.2), 0, 0.3, Mode::kSixDof));
+  EXPECT_FALSE(in_success_pose(d, Vec3(-0.9, 0.0, 0.2), 0, 0.31, Mode::kSixDof));  // pitch
+  EXPECT_TRUE(in_success_pose(d, Vec3(-0.9, 0.0, 0.27), 0, 0, Mode::kSixDof));   // 0.9 tan .3 = 0.2786: inside
+  EXPECT_FALSE(in_success_pose(d, Vec3(-0.9, 0.0, 0.28), 0, 0, Mode::kSixDof));  // outside the pyramid
 }
 
 TEST(RewardContinuous, OutsideTheTriangle) {

@@ -71,7 +71,8 @@ TEST(Scenario, PathsResolveRelativeToTheFile) {
                              std::filesystem::copy_options::overwrite_existing);
   std::filesystem::copy_file(test::source_path("assets/stations/funnel_station.stl"), dir / "sub" / "m.stl",
                              std::filesystem::copy_options::overwrite_existing);
-  std::ofstream(dir / "s.yaml") << "vehicle: sub/v.yaml\nstation: {mesh: {file: sub/m.stl}}\n";
+  std::ofstream(dir / "s.yaml") << "vehicle: sub/v.yaml\nstation: {mesh: {file: sub/m.stl}, docking: {capture_volume: "
+                                     "{shape: cylinder, radius: 0.16, x_range: [-1.8, 0]}}}\n";
   ScenarioDef s = load_scenario((dir / "s.yaml").string());
   EXPECT_EQ(s.vehicle_file, (dir / "sub" / "v.yaml").string());
   EXPECT_EQ(s.station.mesh->path, (dir / "sub" / "m.stl").string());

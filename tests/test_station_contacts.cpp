@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 
 #include "docksim/env.h"
 #include "docksim/kinematics.h"
@@ -52,6 +53,7 @@ struct Impact {
   const char* name;
   Vec3 start_S;   // body origin
   double yaw_S;
+  ContactZone first_zone;  // where on the station the first contact is (contact_quality.h)
 };
 
 }  // namespace
@@ -66,18 +68,22 @@ TEST_P(WallImpact, HullNeverPassesThroughAWallAtTopSpeed) {
   const TriangleMesh& mesh = *s->station_mesh_W;
   double top_speed = 0, min_clearance = INFINITY;
   int contacts = 0;
+  std::optional<ContactZone> first;
   for (int k = 0; k < 60; ++k) {  // 30 s at full surge thrust
     const std::vector<double> full = {1.0, 0.0, 0.0};
     StepResult r = env.step(full);
     top_speed = std::max(top_speed, nu(env.state())(0));
     const bool near = (s->station_mesh_W->bounds().exteriorDistance(env.state().body.p_W)) < 2.0;
     if (near) min_clearance = std::min(min_clearance, hull_clearance(env, mesh));
-    contacts = r.info.contacts;
+    contacts = r.info.contact.onsets;
     for (const auto& c : env.state().contact_events) {
       EXPECT_NEAR(c.normal_W.norm(), 1.0, 1e-9);
       EXPECT_GE(c.impulse, 0.0);
+      if (!first) first = env.contact_classifier().classify(c);
     }
   }
+  ASSERT_TRUE(first.has_value());
+  EXPECT_EQ(to_string(*first), std::string(to_string(GetParam().first_zone)));
   EXPECT_GT(top_speed, 1.25) << "the impact happened near top speed (1.29 m/s)";
   EXPECT_GE(contacts, 1) << "the vehicle hit the station";
   EXPECT_GT(min_clearance, -0.02) << "the hull entered a wall by " << -min_clearance << " m";
@@ -86,11 +92,12 @@ TEST_P(WallImpact, HullNeverPassesThroughAWallAtTopSpeed) {
 // Body origins 1.35 m behind the nose. Head-on: from behind into the back plate (x = 0.02).
 // Glancing: 20 and 35 degrees onto the outer wall of the tube and the cone.
 INSTANTIATE_TEST_SUITE_P(Station, WallImpact,
-                         ::testing::Values(Impact{"HeadOnBackPlate", Vec3(14.0, 0.0, 0.0), M_PI},
-                                           Impact{"HeadOnConeOutside", Vec3(14.0, 0.4, 0.0), M_PI},
-                                           Impact{"GlancingTube20deg", Vec3(12.0, 4.6, 0.0), M_PI + 0.35},
-                                           Impact{"GlancingCone35deg", Vec3(6.0, -6.0, 0.0), M_PI - 0.61},
-                                           Impact{"FrontIntoRim", Vec3(-16.0, 0.5, 0.0), 0.0}),
+                         ::testing::Values(Impact{"HeadOnBackPlate", Vec3(14.0, 0.0, 0.0), M_PI, ContactZone::kOutside},
+                                           Impact{"HeadOnConeOutside", Vec3(14.0, 0.4, 0.0), M_PI, ContactZone::kOutside},
+                                           Impact{"GlancingTube20deg", Vec3(12.0, 4.6, 0.0), M_PI + 0.35, ContactZone::kOutside},
+                                           Impact{"GlancingCone35deg", Vec3(6.0, -6.0, 0.0), M_PI - 0.61, ContactZone::kOutside},
+                                           Impact{"FrontIntoRim", Vec3(-16.0, 0.5, 0.0), 0.0, ContactZone::kMouth},
+                                           Impact{"OffAxisIntoCone", Vec3(-16.0, 0.25, 0.0), 0.0, ContactZone::kCone}),
                          [](const auto& info) { return std::string(info.param.name); });
 
 TEST(Contacts, EventsCarryTimePointAndNormal) {

@@ -10,14 +10,20 @@
 //      lateral offset (PID on y) and the funnel guides the last centimetres. Right in front of
 //      the mouth but off the axis, surge waits for the crab.
 // Control: PID on surge speed -> X, on heading -> N, on lateral offset -> Y; in 6 DOF also on
-// depth -> Z and on pitch -> M. The wrench is allocated to the actuated thrusters with the
-// pseudo-inverse of their allocation matrix and turned into commands through T = k n|n|.
+// depth -> Z and on pitch -> M; on top, the feed-forward of the hydrodynamic wrench that holds
+// the commanded surge speed with no sideways drift in the estimated current (damping on the
+// water-relative velocity, the added-mass Munk moment; current_observer.h estimates the current
+// from the vehicle's own motion, no oracle). The wrench is allocated to the actuated thrusters
+// with the pseudo-inverse of their allocation matrix, the sway force last: when a thruster
+// would saturate, the sway part is scaled down so that heading (and depth, pitch, surge) keep
+// their authority. Thrusts become commands through T = k n|n|.
 // Every gain is in BaselineConfig with its default.
 #pragma once
 
 #include <span>
 #include <vector>
 
+#include "baseline/current_observer.h"
 #include "controller.h"
 #include "docksim/env.h"
 
@@ -33,12 +39,17 @@ struct BaselineConfig {
   double entry_distance = 6.0;     // [m] the entry point on the axis is (-entry_distance, 0)
   double lookahead = 3.0;          // [m] line-of-sight lookahead along the docking axis
   double mouth_half_width = 0.35;  // [m] closer than front_x, hold surge until |y| is below this
+  double mouth_x = -2.7;           // [m] nose x of the mouth's plane (with a margin); an off-axis
+                                   //     nose past it is beside the cone and backs out
+  double back_off_speed = 0.3;     // [m/s]
   double cruise_speed = 1.1;       // [m/s]
   double final_speed = 0.45;       // [m/s] speed at the goal
   double slow_down_distance = 4.0; // [m] speed ramps from cruise to final over this distance
   double kp_surge = 120.0, ki_surge = 10.0;   // X [N] per m/s, per m
-  double kp_yaw = 150.0, kd_yaw = 300.0;      // N [N m] per rad, per rad/s
-  double kp_sway = 90.0, kd_sway = 150.0, ki_sway = 8.0;  // Y [N] per m, per m/s, per m s
+  double kp_yaw = 150.0, kd_yaw = 300.0, ki_yaw = 40.0;   // N [N m] per rad, per rad/s, per rad s
+  double max_yaw_integral = 70.0;             // [N m] authority of the heading integral
+  double kp_sway = 90.0, kd_sway = 150.0, ki_sway = 25.0;  // Y [N] per m, per m/s, per m s
+  double max_sway_integral = 100.0;           // [N] authority of the cross-track integral
   double kp_depth = 80.0, kd_depth = 120.0;   // Z [N] per m, per m/s (6 DOF)
   double kp_pitch = 400.0, kd_pitch = 300.0;  // M [N m] per rad, per rad/s (6 DOF)
 };
@@ -59,10 +70,11 @@ class BaselineController final : public Controller {
   Eigen::MatrixXd pinv_;               // actuated thrust -> wrench rows, pseudo-inverse
   std::vector<int> rows_;              // wrench rows used: X Y N (+ Z M in 6 DOF)
   std::vector<double> k_, max_rpm_, max_thrust_;
+  const HydroModel* hydro_;
+  CurrentObserver observer_;
   Phase phase_ = Phase::kToEntry;
   double side_ = 1.0;
-  double i_surge_ = 0.0, i_sway_ = 0.0;
-  double d_lin_ = 0.0, d_quad_ = 0.0;  // surge damping for the feed-forward
+  double i_surge_ = 0.0, i_sway_ = 0.0, i_yaw_ = 0.0;
 };
 
 }  // namespace docksim::agents

@@ -29,9 +29,9 @@ add_dependencies(docksim_rl_tests docksim_cli)
 gtest_discover_tests(docksim_rl_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 # docksim train / eval / run --controller through the binary.
-add_executable(docksim_rl_cli_tests test_rl_cli.cpp)
+add_executable(docksim_rl_cli_tests test_rl_cli.cpp test_true_docks.cpp)
 target_compile_definitions(docksim_rl_cli_tests PRIVATE
   DOCKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DOCKSIM_CLI="$<TARGET_FILE:docksim_cli>")
-target_link_libraries(docksim_rl_cli_tests PRIVATE docksim_rl nlohmann_json::nlohmann_json GTest::gtest_main)
+target_link_libraries(docksim_rl_cli_tests PRIVATE docksim_rl nlohmann_json::nlohmann_json fmt::fmt GTest::gtest_main)
 add_dependencies(docksim_rl_cli_tests docksim_cli)
 gtest_discover_tests(docksim_rl_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)

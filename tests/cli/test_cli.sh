@@ -70,7 +70,7 @@ check "run the baseline" $?
 check "run writes summary, events and one trajectory per episode" $?
 grep -q '"success_rate"' "$tmp/run/summary.json" && grep -q "^docked" "$tmp/run.txt" && grep -q "ETA" "$tmp/run_err.txt"
 check "run prints the table and progress with an ETA" $?
-head -1 "$tmp/run/events.csv" | grep -qx 'episode,t,event,x,y,z,nx,ny,nz,impulse'
+head -1 "$tmp/run/events.csv" | grep -qx 'episode,t,event,x,y,z,nx,ny,nz,impulse,speed,zone'
 check "events header" $?
 head -1 "$tmp/run/episodes/episode_000.csv" | grep -q ',cmd_surge,cmd_lat_rear,cmd_lat_front,nose_x,nose_y,nose_z,reward,r_distance,r_thrust,r_align_y,r_align_yaw,r_goal,r_violation$'
 check "run trajectory columns" $?

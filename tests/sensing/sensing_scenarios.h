@@ -19,7 +19,7 @@ inline std::string sensing_yaml(const std::string& rest, const std::string& mode
          "vehicle: " + source_path("assets/vehicles/deepleng.yaml") + "\n"
          "station:\n"
          "  pose: {position: [0, 0, 2], yaw: 0}\n"
-         "  mesh: {file: " + source_path("assets/stations/funnel_station.obj") + "}\n"
+         "  mesh: {file: " + source_path("assets/stations/funnel_station.obj") + "}\n" + kBoreCapture +
          "task:\n"
          "  workspace: {x: [-9, 9], y: [-9, 9], z: [-3, 3]}\n"
          "  spawn: {type: fixed, position: " + start + ", yaw: 0}\n"

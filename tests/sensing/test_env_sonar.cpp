@@ -255,7 +255,7 @@ TEST(EnvSonar, ObstaclesAreCollisionBodies) {
   const std::vector<double> full = {1.0, 0.0, 0.0, 0.0, 0.0};  // all five thrusters
   StepResult r;
   for (int k = 0; k < 40; ++k) r = env.step(full);
-  EXPECT_GT(r.info.contacts, 0);
+  EXPECT_GT(r.info.contact.onsets, 0);
   const double nose_x = env.state().body.p_W.x() + 1.35;
   EXPECT_LT(nose_x, -0.5 + 0.02);  // the face at x = -0.5
   EXPECT_GT(nose_x, -0.5 - 0.2);

@@ -20,6 +20,7 @@
 #include "docksim/csv_io.h"
 #include "docksim/error.h"
 #include "docksim/scenario.h"
+#include "episode_json.h"
 #include "eval_stats.h"
 #include "controllers.h"
 #include "policy_file.h"
@@ -38,25 +39,26 @@ struct EvalOptions {
   int episodes = 100;
   std::optional<std::uint64_t> seed;
   int bootstrap = 10000;
+  std::string which = "last";  // policy.npz or policy_best.npz of run directories
 };
 
 struct PolicyRef {
   std::string policy, run_dir, label;
 };
 
-std::vector<PolicyRef> expand(const std::string& arg, std::string& group_dir) {
+std::vector<PolicyRef> expand(const std::string& arg, const std::string& file, std::string& group_dir) {
   if (is_baseline(arg) && !fs::exists(arg)) return {{arg, "", "baseline"}};
   if (fs::is_regular_file(arg)) return {{arg, "", fs::path(arg).filename().string()}};
   if (!fs::is_directory(arg)) throw LoadError({arg, 0, 0}, "", "no such policy file or run directory");
-  if (fs::is_regular_file(fs::path(arg) / "policy.npz"))
-    return {{(fs::path(arg) / "policy.npz").string(), arg, fs::path(arg).lexically_normal().filename().string()}};
+  if (fs::is_regular_file(fs::path(arg) / file))
+    return {{(fs::path(arg) / file).string(), arg, fs::path(arg).lexically_normal().filename().string()}};
   std::vector<PolicyRef> refs;
   std::vector<fs::path> dirs;
   for (const auto& e : fs::directory_iterator(arg))
-    if (e.is_directory() && fs::is_regular_file(e.path() / "policy.npz")) dirs.push_back(e.path());
+    if (e.is_directory() && fs::is_regular_file(e.path() / file)) dirs.push_back(e.path());
   std::sort(dirs.begin(), dirs.end());
-  for (const auto& d : dirs) refs.push_back({(d / "policy.npz").string(), d.string(), d.filename().string()});
-  if (refs.empty()) throw LoadError({arg, 0, 0}, "", "no policy.npz in this directory or its subdirectories");
+  for (const auto& d : dirs) refs.push_back({(d / file).string(), d.string(), d.filename().string()});
+  if (refs.empty()) throw LoadError({arg, 0, 0}, "", fmt::format("no {} in this directory or its subdirectories", file));
   group_dir = arg;
   return refs;
 }
@@ -73,23 +75,31 @@ struct PolicyEval {
 
 json summary_json(const PolicyEval& e) {
   json eps = json::array();
-  for (const auto& r : e.records)
-    eps.push_back({{"run", r.index / 1000}, {"episode", r.index % 1000}, {"success", r.success},
-                   {"end", to_string(r.reason)}, {"steps", r.steps}, {"return", r.ret}, {"energy", r.energy},
-                   {"contacts", r.contacts}});
-  return {{"policy", e.ref.policy}, {"label", e.ref.label}, {"algorithm", e.algorithm}, {"episodes", e.s.episodes},
-          {"docked", e.s.docked}, {"success_rate", e.s.success_rate}, {"mean_steps_to_goal", jnum(e.s.mean_steps_to_goal)},
-          {"mean_return", e.s.mean_return}, {"std_return", e.s.std_return}, {"mean_energy", e.s.mean_energy},
-          {"mean_contacts", e.s.mean_contacts}, {"records", eps}};
+  for (const auto& r : e.records) {
+    json rec = agents::episode_json(r);
+    rec["run"] = r.index / 1000;
+    rec["episode"] = r.index % 1000;
+    eps.push_back(std::move(rec));
+  }
+  json j = {{"policy", e.ref.policy}, {"label", e.ref.label}, {"algorithm", e.algorithm}};
+  agents::add_summary_json(j, e.s);
+  j["records"] = std::move(eps);
+  return j;
 }
 
 std::string table(const std::vector<PolicyEval>& evals, const json* agg) {
-  std::string md = "| policy | algorithm | docked | success rate | steps to goal | return (mean ± std) | energy [N s] |\n"
-                   "|---|---|---|---|---|---|---|\n";
+  std::string md = "| policy | algorithm | docked | success rate | steps to goal | return (mean ± std) | contacts per "
+                   "episode (outside / inside) | largest impulse [N s] | energy [N s] |\n"
+                   "|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& e : evals)
-    md += fmt::format("| {} | {} | {}/{} | {}% | {} | {} ± {} | {} |\n", e.ref.label, e.algorithm, e.s.docked,
-                      e.s.episodes, num(100 * e.s.success_rate), num(e.s.mean_steps_to_goal), num(e.s.mean_return),
-                      num(e.s.std_return), num(e.s.mean_energy));
+    md += fmt::format("| {} | {} | {}/{} | {}% | {} | {} ± {} | {} ({} / {}) | {} | {} |\n", e.ref.label, e.algorithm,
+                      e.s.docked, e.s.episodes, num(100 * e.s.success_rate), num(e.s.mean_steps_to_goal),
+                      num(e.s.mean_return), num(e.s.std_return), num(e.s.mean_contacts, 2),
+                      num(e.s.mean_by_zone[static_cast<std::size_t>(ContactZone::kOutside)], 2),
+                      num(e.s.mean_by_zone[static_cast<std::size_t>(ContactZone::kMouth)] +
+                              e.s.mean_by_zone[static_cast<std::size_t>(ContactZone::kCone)] +
+                              e.s.mean_by_zone[static_cast<std::size_t>(ContactZone::kBore)], 2),
+                      num(e.s.max_impulse, 2), num(e.s.mean_energy));
   if (agg) {
     auto cell = [&](const char* k, double scale, const char* unit) {
       const json& c = (*agg)[k];
@@ -97,9 +107,9 @@ std::string table(const std::vector<PolicyEval>& evals, const json* agg) {
       return fmt::format("{}{} [{}, {}]", num(scale * c["iqm"].get<double>()), unit,
                          num(scale * c["ci_low"].get<double>()), num(scale * c["ci_high"].get<double>()));
     };
-    md += fmt::format("| **IQM [95% CI], {} runs** | | | {} | {} | {} | {} |\n", evals.size(),
+    md += fmt::format("| **IQM [95% CI], {} runs** | | | {} | {} | {} | {} | | {} |\n", evals.size(),
                       cell("success_rate", 100, "%"), cell("mean_steps_to_goal", 1, ""), cell("mean_return", 1, ""),
-                      cell("mean_energy", 1, ""));
+                      cell("mean_contacts", 1, ""), cell("mean_energy_Ns", 1, ""));
   }
   return md;
 }
@@ -119,10 +129,13 @@ int eval(const EvalOptions& o) {
   if (o.protocol != "paper" && o.protocol != "full")
     throw std::invalid_argument(fmt::format("--protocol must be paper or full (got '{}')", o.protocol));
   if (o.episodes < 1) throw std::invalid_argument("--episodes must be >= 1");
+  if (o.which != "last" && o.which != "best")
+    throw std::invalid_argument(fmt::format("--policy must be last or best (got '{}')", o.which));
+  const std::string file = o.which == "best" ? "policy_best.npz" : "policy.npz";
   std::vector<PolicyRef> refs;
   std::string group_dir;
   for (const auto& a : o.inputs) {
-    auto r = expand(a, group_dir);
+    auto r = expand(a, file, group_dir);
     refs.insert(refs.end(), r.begin(), r.end());
   }
   if (refs.size() > 1 && o.inputs.size() > 1) group_dir.clear();
@@ -173,13 +186,14 @@ int eval(const EvalOptions& o) {
            {"success_rate", ci([](const agents::RunSummary& s) { return s.success_rate; }, 1)},
            {"mean_steps_to_goal", ci([](const agents::RunSummary& s) { return s.mean_steps_to_goal; }, 2)},
            {"mean_return", ci([](const agents::RunSummary& s) { return s.mean_return; }, 3)},
-           {"mean_energy", ci([](const agents::RunSummary& s) { return s.mean_energy; }, 4)},
+           {"mean_energy_Ns", ci([](const agents::RunSummary& s) { return s.mean_energy; }, 4)},
+           {"mean_contacts", ci([](const agents::RunSummary& s) { return s.mean_contacts; }, 5)},
            {"bootstrap", {{"reps", o.bootstrap}, {"confidence", 0.95}, {"seed", seed},
                           {"method", "percentile bootstrap of the IQM, runs resampled with replacement "
                                      "(rliable's stratified bootstrap with one task)"}}}};
   }
   const json base = {{"scenario", scenario->file}, {"protocol", o.protocol}, {"seed", seed}};
-  const std::string stem = o.protocol == "paper" ? "eval" : "eval_full";
+  const std::string stem = std::string(o.protocol == "paper" ? "eval" : "eval_full") + (o.which == "best" ? "_best" : "");
   const std::string title = fmt::format("docksim eval: {} ({}), protocol {}, seed {}\n\n", scenario->name,
                                         scenario->file, protocol, seed);
   for (const auto& e : evals)
@@ -215,6 +229,9 @@ Action add_eval(CLI::App& app) {
   app.add_option("--seed", o->seed, "Seed of the episodes (default: the scenario's seed) and of the bootstrap");
   app.add_option("--bootstrap", o->bootstrap, "Bootstrap resamples for the confidence intervals")->capture_default_str();
   app.add_option("--out", o->out, "Directory for the aggregate eval.json / eval.md");
+  app.add_option("--policy", o->which,
+                 "Of a run directory: last (policy.npz) or best (policy_best.npz, the best periodic evaluation; "
+                 "outputs eval*_best.*)")->capture_default_str();
   return [o] { return eval(*o); };
 }
 

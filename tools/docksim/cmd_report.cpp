@@ -123,18 +123,36 @@ void write_results(std::ostream& md, const json& s) {
                     fixed(number(s, "mean_steps_to_goal"), 1), fixed(number(s, "mean_time_to_goal_s"), 1));
   md << fmt::format("| return (mean ± std) | {} ± {} |\n", fixed(number(s, "mean_return"), 1),
                     fixed(number(s, "std_return"), 1));
-  md << fmt::format("| contacts | {} in total, {} per episode |\n", fixed(number(s, "total_contacts"), 0),
-                    fixed(number(s, "mean_contacts"), 2));
+  md << fmt::format("| contact onsets | {} in total, {} per episode: outside {}, mouth {}, cone {}, bore {}, map {} |\n",
+                    fixed(number(s, "total_contacts"), 0), fixed(number(s, "mean_contacts"), 2),
+                    fixed(number(s, "mean_contacts_outside"), 2), fixed(number(s, "mean_contacts_mouth"), 2),
+                    fixed(number(s, "mean_contacts_cone"), 2), fixed(number(s, "mean_contacts_bore"), 2),
+                    fixed(number(s, "mean_contacts_map"), 2));
+  md << fmt::format("| time in contact | {} s per episode |\n", fixed(number(s, "mean_contact_time_s"), 2));
+  md << fmt::format("| largest contact impulse (one substep) | {} N s (mean of each episode's largest {} N s) |\n",
+                    fixed(number(s, "max_impulse_Ns"), 2), fixed(number(s, "mean_max_impulse_Ns"), 2));
+  md << fmt::format("| speed at first contact | {} m/s |\n", fixed(number(s, "mean_first_contact_speed_mps"), 2));
+  md << fmt::format("| arrival speed (docked episodes) | {} m/s |\n", fixed(number(s, "mean_arrival_speed_mps"), 2));
   md << fmt::format("| energy (Σ\\|thrust\\| dt) | {} N s per episode |\n\n",
                     fixed(number(s, "mean_energy_Ns"), 1));
   if (!s.contains("per_episode") || !s["per_episode"].is_array()) return;
-  md << "| episode | end | steps | time [s] | return | contacts | energy [N s] | final distance [m] |\n"
-        "|---:|---|---:|---:|---:|---:|---:|---:|\n";
-  for (const auto& e : s["per_episode"])
-    md << fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", text(e, "episode"), text(e, "reason"),
-                      fixed(number(e, "steps"), 0), fixed(number(e, "time_s"), 1), fixed(number(e, "return"), 1),
-                      fixed(number(e, "contacts"), 0), fixed(number(e, "energy_Ns"), 1),
-                      fixed(number(e, "final_distance_m"), 2));
+  md << "| episode | end | steps | time [s] | return | contacts (outside / inside) | time in contact [s] | largest "
+        "impulse [N s] | nose at the end (x, y) [m] | energy [N s] |\n"
+        "|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  for (const auto& e : s["per_episode"]) {
+    std::optional<double> inside;
+    if (number(e, "contacts_mouth") && number(e, "contacts_cone") && number(e, "contacts_bore"))
+      inside = *number(e, "contacts_mouth") + *number(e, "contacts_cone") + *number(e, "contacts_bore");
+    std::string nose = "-";
+    if (e.contains("final_nose_m") && e["final_nose_m"].is_array() && e["final_nose_m"].size() == 3 &&
+        e["final_nose_m"][0].is_number() && e["final_nose_m"][1].is_number())
+      nose = fmt::format("{:.2f}, {:.2f}", e["final_nose_m"][0].get<double>(), e["final_nose_m"][1].get<double>());
+    md << fmt::format("| {} | {} | {} | {} | {} | {} ({} / {}) | {} | {} | {} | {} |\n", text(e, "episode"),
+                      text(e, "reason"), fixed(number(e, "steps"), 0), fixed(number(e, "time_s"), 1),
+                      fixed(number(e, "return"), 1), fixed(number(e, "contacts"), 0),
+                      fixed(number(e, "contacts_outside"), 0), fixed(inside, 0), fixed(number(e, "contact_time_s"), 2),
+                      fixed(number(e, "max_impulse_Ns"), 2), nose, fixed(number(e, "energy_Ns"), 1));
+  }
   md << "\n";
 }
 

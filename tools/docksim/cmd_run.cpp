@@ -27,18 +27,30 @@ struct RunOptions {
 };
 
 void print_table(const std::vector<agents::EpisodeRecord>& recs, const agents::RunSummary& s) {
+  auto f1 = [](double v) { return std::isfinite(v) ? fmt::format("{:.2f}", v) : std::string("-"); };
   if (recs.size() <= 20) {
-    std::printf("%-8s %-15s %6s %8s %12s %9s %11s\n", "episode", "end", "steps", "time[s]", "return", "contacts",
-                "energy[Ns]");
+    std::printf("%-8s %-15s %6s %8s %10s %8s %8s %10s %10s %10s\n", "episode", "end", "steps", "time[s]", "return",
+                "contacts", "out/in", "touch[s]", "max[Ns]", "energy[Ns]");
     for (const auto& r : recs)
-      std::printf("%-8d %-15s %6d %8.1f %12.1f %9d %11.1f\n", r.index, to_string(r.reason), r.steps, r.time, r.ret,
-                  r.contacts, r.energy);
+      std::printf("%-8d %-15s %6d %8.1f %10.1f %8d %8s %10.2f %10.2f %10.1f\n", r.index, to_string(r.reason), r.steps,
+                  r.time, r.ret, r.contact.onsets,
+                  fmt::format("{}/{}", r.contact.zone(ContactZone::kOutside), r.contact.inside()).c_str(),
+                  r.contact.time_s, r.contact.max_impulse, r.energy);
   }
-  std::printf("\n%-24s %d/%d (%.1f%%)\n", "docked", s.docked, s.episodes, 100.0 * s.success_rate);
-  std::printf("%-24s %.1f steps (%.1f s)\n", "mean steps to goal", s.mean_steps_to_goal, s.mean_time_to_goal);
-  std::printf("%-24s %.1f +- %.1f\n", "return", s.mean_return, s.std_return);
-  std::printf("%-24s %d total, %.2f per episode\n", "contacts", s.total_contacts, s.mean_contacts);
-  std::printf("%-24s %.1f N s per episode\n", "energy (sum |T| dt)", s.mean_energy);
+  std::printf("\n%-26s %d/%d (%.1f%%)\n", "docked", s.docked, s.episodes, 100.0 * s.success_rate);
+  std::printf("%-26s %.1f steps (%.1f s)\n", "mean steps to goal", s.mean_steps_to_goal, s.mean_time_to_goal);
+  std::printf("%-26s %s m/s (nose, entering the success pose)\n", "mean arrival speed", f1(s.mean_arrival_speed).c_str());
+  std::printf("%-26s %.1f +- %.1f\n", "return", s.mean_return, s.std_return);
+  const auto z = [&](ContactZone k) { return s.mean_by_zone[static_cast<std::size_t>(k)]; };
+  std::printf("%-26s %.2f per episode: outside %.2f, mouth %.2f, cone %.2f, bore %.2f, map %.2f\n", "contact onsets",
+              s.mean_contacts, z(ContactZone::kOutside), z(ContactZone::kMouth), z(ContactZone::kCone),
+              z(ContactZone::kBore), z(ContactZone::kMap));
+  std::printf("%-26s %.2f s per episode\n", "time in contact", s.mean_contact_time);
+  std::printf("%-26s %.2f N s (largest), %.2f N s (mean of each episode's largest)\n", "contact impulse in a substep",
+              s.max_impulse, s.mean_max_impulse);
+  std::printf("%-26s %s m/s (mean over episodes with a contact)\n", "speed at first contact",
+              f1(s.mean_first_contact_speed).c_str());
+  std::printf("%-26s %.1f N s per episode\n", "energy (sum |T| dt)", s.mean_energy);
 }
 
 int run(const RunOptions& o) {
@@ -68,6 +80,7 @@ int run(const RunOptions& o) {
   writer.finish(scenario->file, controller->name(), seed, records, summary);
   std::printf("scenario %s (%s), controller %s, seed %llu\n", scenario->name.c_str(), to_string(scenario->sim.mode),
               controller->name().c_str(), static_cast<unsigned long long>(seed));
+  std::printf("docked = %s\n", describe_success_test(scenario->station.docking, scenario->sim.mode).c_str());
   print_table(records, summary);
   const auto abs = std::filesystem::absolute(writer.dir()).lexically_normal().string();
   std::printf("\nwrote %s/summary.json, %s/events.csv and %d trajectories in %s/episodes/\n", abs.c_str(), abs.c_str(),

@@ -67,10 +67,7 @@ int validate(const std::string& path) {
   std::printf("  goal          nose at (%g, %g, %g) in the station frame\n", d.goal_S.x(), d.goal_S.y(), d.goal_S.z());
   std::printf("  region        %g m deep, half-angles %g rad (y), %g rad (z)\n", d.region.length, d.region.half_angle_y,
               d.region.half_angle_z);
-  std::printf("  success       x in [%g, %g], |y| <= %g m, |yaw| <= %g rad%s\n", d.success.x_min, d.success.x_max,
-              d.success.y_tolerance, d.success.yaw_tolerance,
-              s->sim.mode == Mode::kSixDof ? fmt::format(", |z| <= {:g} m, |pitch| <= {:g} rad", d.success.z_tolerance,
-                                                         d.success.pitch_tolerance).c_str() : "");
+  std::printf("  success       %s\n", describe_success_test(d, s->sim.mode).c_str());
   const TaskDef& t = s->task;
   std::printf("  workspace     x [%g, %g], y [%g, %g]%s m (nose, station frame)\n", t.workspace_min_S.x(),
               t.workspace_max_S.x(), t.workspace_min_S.y(), t.workspace_max_S.y(),

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "docksim/trajectory_io.h"
+#include "episode_json.h"
 
 namespace docksim::cli {
 
@@ -39,14 +40,15 @@ void RunWriter::record(const DockingEnv& env, const StepResult& r, std::span<con
     for (double range : env.sonar_scan(k).ranges) out << ',' << format_double(range);
   out << '\n';
   for (const ContactEvent& c : env.state().contact_events)
-    event_rows_.push_back(fmt::format("{},{},contact,{},{},{},{},{},{},{}", episode_, format_double(c.t),
+    event_rows_.push_back(fmt::format("{},{},contact,{},{},{},{},{},{},{},{},{}", episode_, format_double(c.t),
                                       format_double(c.point_W.x()), format_double(c.point_W.y()),
                                       format_double(c.point_W.z()), format_double(c.normal_W.x()),
                                       format_double(c.normal_W.y()), format_double(c.normal_W.z()),
-                                      format_double(c.impulse)));
+                                      format_double(c.impulse), format_double(c.speed),
+                                      to_string(env.contact_classifier().classify(c))));
   if (r.terminated || r.truncated) {
     const Vec3 p = env.state().body.p_W;
-    event_rows_.push_back(fmt::format("{},{},{},{},{},{},,,,", episode_, format_double(env.state().t),
+    event_rows_.push_back(fmt::format("{},{},{},{},{},{},,,,,,", episode_, format_double(env.state().t),
                                       to_string(r.info.reason), format_double(p.x()), format_double(p.y()),
                                       format_double(p.z())));
   }
@@ -61,29 +63,17 @@ void RunWriter::finish(const std::string& scenario, const std::string& controlle
                        const std::vector<agents::EpisodeRecord>& records, const agents::RunSummary& s) {
   {
     AtomicFile ev(dir_ + "/events.csv");
-    ev.out() << "episode,t,event,x,y,z,nx,ny,nz,impulse\n";
+    ev.out() << "episode,t,event,x,y,z,nx,ny,nz,impulse,speed,zone\n";
     for (const auto& row : event_rows_) ev.out() << row << '\n';
     ev.commit();
   }
-  auto num = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); };
   nlohmann::json j;
   j["scenario"] = scenario;
   j["controller"] = controller;
   j["seed"] = seed;
-  j["episodes"] = s.episodes;
-  j["docked"] = s.docked;
-  j["success_rate"] = s.success_rate;
-  j["mean_steps_to_goal"] = num(s.mean_steps_to_goal);
-  j["mean_time_to_goal_s"] = num(s.mean_time_to_goal);
-  j["mean_return"] = s.mean_return;
-  j["std_return"] = s.std_return;
-  j["total_contacts"] = s.total_contacts;
-  j["mean_contacts"] = s.mean_contacts;
-  j["mean_energy_Ns"] = s.mean_energy;
-  for (const auto& r : records)
-    j["per_episode"].push_back({{"episode", r.index}, {"success", r.success}, {"reason", to_string(r.reason)},
-                                {"steps", r.steps}, {"time_s", r.time}, {"return", r.ret}, {"contacts", r.contacts},
-                                {"energy_Ns", r.energy}, {"final_distance_m", r.final_distance}});
+  agents::add_summary_json(j, s);
+  j["per_episode"] = nlohmann::json::array();
+  for (const auto& r : records) j["per_episode"].push_back(agents::episode_json(r));
   AtomicFile f(dir_ + "/summary.json");
   f.out() << j.dump(2) << '\n';
   f.commit();

@@ -2,7 +2,8 @@
 //   DIR/episodes/episode_NNN.csv  trajectory (simulate's columns) + cmd_<thruster> +
 //                                 nose_x,nose_y,nose_z (station frame, relative to the goal) +
 //                                 reward + one column per reward term
-//   DIR/events.csv                episode,t,event,x,y,z,nx,ny,nz,impulse (contacts and ends)
+//   DIR/events.csv                episode,t,event,x,y,z,nx,ny,nz,impulse,speed,zone (contact
+//                                 onsets, contact_quality.h, and how each episode ended)
 //   DIR/summary.json              the run summary and one record per episode
 #pragma once
 

@@ -19,6 +19,8 @@
 // the seed drawn for the episode; reset_to: current_seed), so a seed fixes the noisy ranges.
 // Action: one value per actuated thruster (task.actuated, default all), in [-1, 1]; values
 // outside are clipped, non-finite values throw std::invalid_argument.
+// Docked: the scenario's success test (station.h: the nose in the capture volume, or the paper's
+// box, with heading and pitch tolerances, a hold time and an optional arrival-speed limit).
 // terminated: docked, left the workspace, contact (if task.terminate_on_collision), diverged.
 // truncated: the step limit (task.max_steps) without termination.
 #pragma once
@@ -30,6 +32,7 @@
 #include <string>
 #include <vector>
 
+#include "docksim/contact_quality.h"
 #include "docksim/random.h"
 #include "docksim/reward.h"
 #include "docksim/scenario.h"
@@ -48,12 +51,15 @@ enum class EndReason { kNone, kDocked, kLeftWorkspace, kCollision, kDiverged, kT
 const char* to_string(EndReason r);
 
 struct StepInfo {
-  bool success = false;
+  bool success = false;           // docked: the success test (station.h) passed at this step
   EndReason reason = EndReason::kNone;
   int steps = 0;                  // control steps in this episode
   double distance = 0.0;          // |nose - goal| [m] (x, y; and z in 6 DOF)
-  bool inside_region = false;
-  int contacts = 0;               // contact onsets in this episode
+  bool inside_region = false;     // nose in the docking region (triangle / pyramid)
+  bool inside_capture = false;    // nose in the capture volume (false if the scenario has none)
+  int held_steps = 0;             // consecutive steps in the success pose, this one included
+  double arrival_speed = 0.0;     // [m/s] nose speed at the first of them (NaN: not in the pose)
+  ContactQuality contact;         // this episode's contacts so far (contact_quality.h)
   double energy = 0.0;            // sum |thrust| dt this episode [N s]
   std::vector<RewardTerm> reward_terms;  // this step's components (sum = reward)
 };
@@ -66,7 +72,8 @@ struct SonarScan {
   std::vector<double> ranges;     // [m] one per beam; max_range means no return
 };
 
-class EnvSensors;  // engine/src/task/env_sensors.h
+class EnvSensors;      // engine/src/task/env_sensors.h
+class SuccessTracker;  // engine/src/task/success_tracker.h
 
 struct StepResult {
   std::vector<float> obs;
@@ -101,6 +108,8 @@ class DockingEnv {
   const std::vector<std::size_t>& actuated() const { return actuated_; }
   // Nose position relative to the goal in the station frame, and yaw/pitch relative to S.
   Vec3 nose_rel_S() const;
+  // Where on the station contacts happen (contact_quality.h).
+  const ContactClassifier& contact_classifier() const { return *classifier_; }
 
   // Range sensors, scenario().sensors in order (none: sensor_count() == 0).
   std::size_t sensor_count() const;
@@ -122,7 +131,8 @@ class DockingEnv {
   std::vector<double> commands_;     // full thruster command vector
   std::vector<double> n_norm_, thrust_act_;
   StepInfo info_;
-  int contacts_ = 0;
+  std::unique_ptr<SuccessTracker> success_;
+  std::unique_ptr<ContactClassifier> classifier_;
   std::unique_ptr<EnvSensors> sensors_;  // null without sensors
 };
 

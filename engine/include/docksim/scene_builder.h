@@ -47,8 +47,9 @@ struct TrajectoryData {
 // column (named), no rows, time decreasing.
 TrajectoryData read_trajectory(const std::string& path, const ScenarioDef& scenario);
 
-// The scenario's success test (docking_success) on the last row: nose in the region and the goal
-// tolerance, heading (and in 6 DOF depth and pitch) within tolerance.
+// The pose part of the scenario's success test (in_success_pose, station.h) on the last row:
+// the nose in the capture volume (or the paper box), heading (and in 6 DOF pitch) within
+// tolerance. Hold time and arrival speed are not checked (the run summary knows them).
 bool docked_at_end(const TrajectoryData& traj, const ScenarioDef& scenario);
 
 // success if known (run summary), else docked_at_end.

@@ -24,7 +24,11 @@ struct ContactEvent {
   double t = 0.0;                   // time of the first touching substep's end [s]
   Vec3 point_W = Vec3::Zero();      // contact point on the station [m]
   Vec3 normal_W = Vec3::Zero();     // unit normal from the station towards the vehicle
-  double impulse = 0.0;             // normal impulse in that substep [N s]
+  double impulse = 0.0;             // contact impulse on the hull in that substep: the momentum
+                                    // change the contacts caused, |m_b (v' - v - h a)| [N s]
+  double speed = 0.0;               // vehicle speed |v| (body origin) entering that substep [m/s]
+  int static_index = -1;            // which Model::static_meshes entry was touched
+  Vec3 axis_point_W = Vec3::Zero(); // the point of the hull's axis nearest point_W then [m]
 };
 
 // The rigid body as the integrator holds it, world frame (NED), body origin.
@@ -52,6 +56,11 @@ struct State {
   bool touching = false;           // in contact at the end of the last substep
   std::vector<ContactEvent> contact_events;  // contacts that began during the last control step
   double contact_impulse = 0.0;    // sum of normal impulses over the last control step [N s]
+  double max_contact_impulse = 0.0; // largest contact impulse of one substep in the last control
+                                   // step, |m_b (v' - v - h a)|: normal and friction, net over the
+                                   // contact points (walls squeezing a wedged hull cancel) [N s]
+  double contact_time = 0.0;       // time in contact during the last control step [s] (substeps
+                                   // that ended touching, times h)
   double energy = 0.0;             // sum over substeps and thrusters of |thrust| * h since the start [N s]
   SimStatus status = SimStatus::kOk;
   std::string warning;             // why status is not kOk

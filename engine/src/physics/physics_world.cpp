@@ -75,7 +75,7 @@ struct PhysicsWorld::Impl {
     body->setCcdMotionThreshold(0.25 * m.vehicle.hull.diameter * 0.5);
     body->setCcdSweptSphereRadius(0.4 * m.vehicle.hull.diameter);
     world.addRigidBody(body.get());
-    for (const TriangleMesh& mesh : m.static_meshes) add_static_mesh(mesh);
+    for (std::size_t i = 0; i < m.static_meshes.size(); ++i) add_static_mesh(m.static_meshes[i], static_cast<int>(i));
     world.setInternalTickCallback(&Impl::pre_tick, this, /*isPreTick=*/true);
   }
 
@@ -89,7 +89,7 @@ struct PhysicsWorld::Impl {
   // hull sink into the wall: the mesh is split into cells of kCell metres, one static body each.
   static constexpr double kCell = 0.3;  // [m]
 
-  void add_static_mesh(const TriangleMesh& mesh) {
+  void add_static_mesh(const TriangleMesh& mesh, int index) {
     std::map<std::array<long, 3>, std::vector<std::size_t>> cells;
     for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
       const auto& t = mesh.triangles[i];
@@ -112,6 +112,7 @@ struct PhysicsWorld::Impl {
       info.m_friction = 0.2;
       info.m_restitution = 0.0;
       auto rb = std::make_unique<btRigidBody>(info);
+      rb->setUserIndex(index);  // which Model::static_meshes entry a contact is with
       world.addRigidBody(rb.get());
       tri_meshes.push_back(std::move(tm));
       tri_shapes.push_back(std::move(shape));
@@ -184,6 +185,7 @@ ContactSummary PhysicsWorld::contacts() const {
         const btVector3 n = a_is_vehicle ? pt.m_normalWorldOnB : -pt.m_normalWorldOnB;
         c.normal_W = from_bt(n);
         c.point_W = from_bt(a_is_vehicle ? pt.getPositionWorldOnB() : pt.getPositionWorldOnA());
+        c.static_index = (a_is_vehicle ? mf->getBody1() : mf->getBody0())->getUserIndex();
       }
     }
   }

@@ -30,6 +30,7 @@ struct ContactSummary {
   bool touching = false;
   Vec3 point_W = Vec3::Zero();    // point of the largest impulse, on the static body
   Vec3 normal_W = Vec3::Zero();   // from the static body towards the vehicle
+  int static_index = -1;          // Model::static_meshes index of the body of that point
   double impulse = 0.0;           // sum of normal impulses of all contact points [N s]
   double penetration = 0.0;       // deepest penetration [m] (>= 0)
 };

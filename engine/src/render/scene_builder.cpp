@@ -51,24 +51,43 @@ void add_vehicle(RenderScene& scene, const VehicleDef& v, const BodyPose& pose) 
                                    pose.R_WB, p_fin, kFins));
 }
 
-// Half widths of the goal tolerance (success box clipped to the region) at distance d in front
-// of the goal: piecewise linear, kinks where the region's width reaches the tolerance.
+// The goal tolerance of the paper box (the box clipped to the region) as loft sections in the
+// goal's frame (x = -d).
 std::vector<LoftSection> goal_zone_sections(const DockingDef& dock, bool planar) {
-  const double len = dock.region.length, ty = std::tan(dock.region.half_angle_y),
-               tz = std::tan(dock.region.half_angle_z);
-  const double d0 = std::max(0.0, -dock.success.x_max), d1 = std::min(len, -dock.success.x_min);
-  if (!(d1 > d0)) return {};
-  std::vector<double> ds = {d0, d1};
-  if (ty > 0 && dock.success.y_tolerance / ty > d0 && dock.success.y_tolerance / ty < d1)
-    ds.push_back(dock.success.y_tolerance / ty);
-  if (!planar && tz > 0 && dock.success.z_tolerance / tz > d0 && dock.success.z_tolerance / tz < d1)
-    ds.push_back(dock.success.z_tolerance / tz);
-  std::sort(ds.begin(), ds.end());
   std::vector<LoftSection> out;
-  for (double d : ds)
-    out.push_back({-d, std::min(d * ty, dock.success.y_tolerance),
-                   planar ? 0.0 : std::min(d * tz, dock.success.z_tolerance)});
+  for (const PaperBoxSection& p : paper_box_sections(dock, planar ? Mode::kPlanar : Mode::kSixDof))
+    out.push_back({-p.d, p.half_y, p.half_z});
+  if (out.size() < 2) out.clear();
   return out;
+}
+
+// The capture volume as a solid in the world (planar: its x-y footprint as a flat polygon).
+RenderMesh capture_mesh(const CaptureVolumeDef& c, const StationFrame& frame, bool planar, double drop,
+                        const Eigen::Vector4f& rgba) {
+  const Eigen::AlignedBox3d b = c.bounds();
+  const Eigen::Vector3d centre(0.0, 0.5 * (b.min().y() + b.max().y()), 0.5 * (b.min().z() + b.max().z()));
+  const Eigen::Vector3d offset_W = frame.to_world(planar ? Eigen::Vector3d(0, centre.y(), 0) : centre) +
+                                   drop * Eigen::Vector3d(0, 0, 1);
+  const double hy = 0.5 * b.sizes().y(), hz = planar ? 0.0 : 0.5 * b.sizes().z();
+  if (c.shape == CaptureVolumeDef::Shape::kCylinder && !planar)
+    return make_revolution({{c.x_min, 0.0}, {c.x_min, c.radius}, {c.x_max, c.radius}, {c.x_max, 0.0}}, 32,
+                           frame.R_WS, offset_W, rgba);
+  return make_loft({{b.min().x(), hy, hz}, {b.max().x(), hy, hz}}, frame.R_WS, offset_W, rgba);
+}
+
+// Top-view outline of the capture volume, closed, in the world at depth z_W.
+RenderPolyline capture_outline(const CaptureVolumeDef& c, const StationFrame& frame, double z_W,
+                               const Eigen::Vector4f& rgba) {
+  const Eigen::AlignedBox3d b = c.bounds();
+  RenderPolyline line;
+  for (const auto& [x, y] : {std::pair{b.min().x(), b.min().y()}, {b.max().x(), b.min().y()},
+                             {b.max().x(), b.max().y()}, {b.min().x(), b.max().y()}, {b.min().x(), b.min().y()}})
+    line.points.push_back(frame.to_world(Eigen::Vector3d(x, y, 0.0)));
+  for (auto& p : line.points) p.z() = z_W;
+  line.rgba = rgba;
+  line.width_px = 1.5f;
+  line.start_marker = line.end_marker = false;
+  return line;
 }
 
 // Top-view footprint of a loft in F (the outline of its widest extent in y), closed, in the
@@ -228,12 +247,16 @@ Figure build_figure(const ScenarioDef& s, const std::vector<TrajectoryData>& tra
       {0.0, 0.0, 0.0},
       {-len, len * std::tan(dock.region.half_angle_y),
        planar ? 0.0 : len * std::tan(dock.region.half_angle_z)}};
-  const auto zone = o.goal_tolerance ? goal_zone_sections(dock, planar) : std::vector<LoftSection>{};
+  // The success zone: the capture volume, or the paper box clipped to the region.
+  const bool capture = dock.success.type == SuccessType::kCapture && dock.capture.defined();
+  const auto zone = o.goal_tolerance && !capture ? goal_zone_sections(dock, planar) : std::vector<LoftSection>{};
   scene.translucent.push_back(
       make_loft(region, frame.R_WS, p_goal_W + (planar ? kRegionDrop : 0.0) * down_W, kRegion));
   if (!zone.empty())
     scene.translucent.push_back(
         make_loft(zone, frame.R_WS, p_goal_W + (planar ? kGoalZoneDrop : 0.0) * down_W, kGoalZone));
+  if (o.goal_tolerance && capture)
+    scene.translucent.push_back(capture_mesh(dock.capture, frame, planar, planar ? kGoalZoneDrop : 0.0, kGoalZone));
   if (o.zones_on_top) {  // above the station and the region (z is down)
     double z_top = p_goal_W.z();
     for (const auto& m : scene.meshes)
@@ -242,6 +265,7 @@ Figure build_figure(const ScenarioDef& s, const std::vector<TrajectoryData>& tra
     z_top -= 0.1;
     scene.polylines.push_back(footprint(region, frame, dock.goal_S, z_top, kRegionLine));
     if (!zone.empty()) scene.polylines.push_back(footprint(zone, frame, dock.goal_S, z_top, kGoalZoneLine));
+    if (o.goal_tolerance && capture) scene.polylines.push_back(capture_outline(dock.capture, frame, z_top, kGoalZoneLine));
   }
 
   fig.docking_W = s.station_mesh_W ? s.station_mesh_W->bounds() : Eigen::AlignedBox3d(p_goal_W, p_goal_W);

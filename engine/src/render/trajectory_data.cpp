@@ -78,7 +78,7 @@ bool docked_at_end(const TrajectoryData& traj, const ScenarioDef& scenario) {
   if (traj.t.empty()) return false;
   const StationFrame frame = station_frame(scenario.station);
   const Eigen::Vector3d e_S = euler_in_station(frame, traj.euler.back());
-  return docking_success(scenario.station.docking, frame.to_station(traj.nose_W.back()), e_S.z(),
+  return in_success_pose(scenario.station.docking, frame.to_station(traj.nose_W.back()), e_S.z(),
                          e_S.y(), scenario.sim.mode);
 }
 

@@ -21,6 +21,10 @@ void read_map_section(ScenarioDef& s, const YamlNode& root, const std::filesyste
 // Checks that need several sections at once (scenario_checks.cpp).
 void check_scenario_geometry(ScenarioDef& s, const YamlNode& root);
 
+// The success test against the station mesh: the capture volume is free space inside it, the
+// hold time fits an episode; warnings for a paper box on a station with walls (capture_checks.cpp).
+void check_success_test(ScenarioDef& s, const YamlNode& root);
+
 // Obstacles as triangle meshes, world frame, outward wound: a box as 12 triangles, a cylinder as
 // n >= 24 full-height facets and two fans. Few triangles on purpose: the physics world makes
 // one static body per 0.3 m cell of triangle centroids, and Bullet updates every body's bounds

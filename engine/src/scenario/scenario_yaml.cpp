@@ -95,8 +95,77 @@ CurrentDef read_current(const YamlNode& n) {
   return c;
 }
 
-DockingDef read_docking(const YamlNode& n) {
-  n.check_keys({"goal", "region", "success"});
+CaptureVolumeDef read_capture_volume(const YamlNode& n) {
+  n.expect_map();
+  CaptureVolumeDef c;
+  const std::string shape = n["shape"].as_string();
+  if (shape == "cylinder") {
+    n.check_keys({"shape", "radius", "x_range", "axis"});
+    c.shape = CaptureVolumeDef::Shape::kCylinder;
+    c.radius = n["radius"].as_double(0, kInf, true);
+    std::tie(c.x_min, c.x_max) = read_range(n["x_range"], -kInf, kInf);
+    if (auto a = n.find("axis")) {
+      const std::vector<double> yz = a->as_doubles();
+      if (yz.size() != 2) a->fail(fmt::format("expected [y, z] of the axis in the station frame (got {} numbers)", yz.size()));
+      c.axis_yz = Eigen::Vector2d(yz[0], yz[1]);
+    }
+  } else if (shape == "box") {
+    n.check_keys({"shape", "min", "max"});
+    c.shape = CaptureVolumeDef::Shape::kBox;
+    c.min_S = n["min"].as_vec3();
+    c.max_S = n["max"].as_vec3();
+    for (int i = 0; i < 3; ++i)
+      if (!(c.min_S(i) < c.max_S(i)))
+        n["max"].fail(fmt::format("every max must exceed its min (got min {:g} and max {:g} on {})", c.min_S(i),
+                                  c.max_S(i), "xyz"[i]));
+  } else {
+    const std::string hint = closest_match(shape, {"cylinder", "box"});
+    n["shape"].fail(fmt::format("unknown capture volume shape (got '{}'{}, expected cylinder or box)", shape,
+                                hint.empty() ? "" : ", did you mean '" + hint + "'?"));
+  }
+  return c;
+}
+
+SuccessDef read_success(const YamlNode& n, SuccessDef d) {
+  n.expect_map();
+  if (auto t = n.find("type")) {
+    const std::string type = t->as_string();
+    if (type == "capture") d.type = SuccessType::kCapture;
+    else if (type == "paper_box") d.type = SuccessType::kPaperBox;
+    else {
+      const std::string hint = closest_match(type, {"capture", "paper_box"});
+      t->fail(fmt::format("unknown success test (got '{}'{}, expected capture or paper_box)", type,
+                          hint.empty() ? "" : ", did you mean '" + hint + "'?"));
+    }
+  }
+  if (d.type == SuccessType::kCapture)  // the box's keys would be ignored: refuse them
+    for (const char* key : {"x_range", "y_tolerance", "z_tolerance"})
+      if (n.has(key))
+        n[key].fail(fmt::format("a key of the paper_box test, ignored by the capture test (expected no {} with type "
+                                "capture: the capture volume bounds the position)", key));
+  if (d.type == SuccessType::kCapture)
+    n.check_keys({"type", "yaw_tolerance", "pitch_tolerance", "hold_steps", "max_arrival_speed"});
+  else
+    n.check_keys({"type", "x_range", "y_tolerance", "z_tolerance", "yaw_tolerance", "pitch_tolerance", "hold_steps",
+                  "max_arrival_speed"});
+  if (auto x = n.find("x_range")) std::tie(d.x_min, d.x_max) = read_range(*x, -kInf, 0.0);
+  if (auto x = n.find("y_tolerance")) d.y_tolerance = x->as_double(0, kInf, true);
+  if (auto x = n.find("z_tolerance")) d.z_tolerance = x->as_double(0, kInf, true);
+  if (auto x = n.find("yaw_tolerance")) d.yaw_tolerance = x->as_double(0, std::numbers::pi, true);
+  if (auto x = n.find("pitch_tolerance")) d.pitch_tolerance = x->as_double(0, std::numbers::pi / 2, true);
+  if (auto x = n.find("hold_steps")) {
+    d.hold_steps = x->as_int();
+    if (d.hold_steps < 1) x->fail(fmt::format("out of range (got {}, expected >= 1)", d.hold_steps));
+  }
+  if (auto x = n.find("max_arrival_speed")) d.max_arrival_speed = x->as_double(0, kInf, true);
+  return d;
+}
+
+// The docking section. The success test's type defaults to capture when a capture volume is
+// given, else to paper_box for a station that cannot be collided with (no mesh, or
+// collisions: false); a colliding station without a capture volume must say paper_box itself.
+DockingDef read_docking(const YamlNode& n, bool colliding_mesh) {
+  n.check_keys({"goal", "region", "capture_volume", "success"});
   DockingDef d;
   if (auto g = n.find("goal")) d.goal_S = g->as_vec3();
   if (auto r = n.find("region")) {
@@ -106,14 +175,20 @@ DockingDef read_docking(const YamlNode& n) {
     if (auto x = r->find("half_angle_y")) d.region.half_angle_y = x->as_double(0, half_pi, true, true);
     if (auto x = r->find("half_angle_z")) d.region.half_angle_z = x->as_double(0, half_pi, true, true);
   }
-  if (auto s = n.find("success")) {
-    s->check_keys({"x_range", "y_tolerance", "z_tolerance", "yaw_tolerance", "pitch_tolerance"});
-    if (auto x = s->find("x_range")) std::tie(d.success.x_min, d.success.x_max) = read_range(*x, -kInf, 0.0);
-    if (auto x = s->find("y_tolerance")) d.success.y_tolerance = x->as_double(0, kInf, true);
-    if (auto x = s->find("z_tolerance")) d.success.z_tolerance = x->as_double(0, kInf, true);
-    if (auto x = s->find("yaw_tolerance")) d.success.yaw_tolerance = x->as_double(0, std::numbers::pi, true);
-    if (auto x = s->find("pitch_tolerance")) d.success.pitch_tolerance = x->as_double(0, std::numbers::pi / 2, true);
-  }
+  if (auto c = n.find("capture_volume")) d.capture = read_capture_volume(*c);
+  SuccessDef defaults;
+  defaults.type = d.capture.defined() ? SuccessType::kCapture : SuccessType::kPaperBox;
+  const auto s = n.find("success");
+  if (s) d.success = read_success(*s, defaults);
+  else d.success = defaults;
+  const bool explicit_type = s && s->has("type");
+  if (d.success.type == SuccessType::kCapture && !d.capture.defined())
+    (*s)["type"].fail("the capture test needs station.docking.capture_volume (expected the free space a docked nose "
+                      "is in, e.g. {shape: cylinder, radius, x_range} for a funnel's bore)");
+  if (colliding_mesh && !d.capture.defined() && !explicit_type)
+    n.fail("a station with collisions needs a capture volume, or the paper's box chosen explicitly (expected "
+           "capture_volume: {shape: cylinder, radius: R, x_range: [x0, x1]} for the bore, or success: {type: "
+           "paper_box}; see scenarios/README.md)");
   return d;
 }
 
@@ -129,7 +204,14 @@ StationDef read_station(const YamlNode& n, const fs::path& dir) {
   }
   if (auto m = n.find("mesh")) s.mesh = read_mesh_def(*m, dir);
   s.collisions = n.get_bool("collisions", true);
-  if (auto d = n.find("docking")) s.docking = read_docking(*d);
+  const bool colliding_mesh = s.mesh && s.collisions;
+  if (auto d = n.find("docking")) {
+    s.docking = read_docking(*d, colliding_mesh);
+  } else if (colliding_mesh) {
+    n.fail("a station with collisions needs station.docking with a capture volume (expected docking: "
+           "{capture_volume: {shape: cylinder, radius: R, x_range: [x0, x1]}} for the bore, or success: {type: "
+           "paper_box}; see scenarios/README.md)");
+  }
   return s;
 }
 
@@ -310,6 +392,7 @@ ScenarioDef load_scenario(const std::string& path) {
   if (s.station.mesh) s.station_mesh_W = load_mesh(mesh_in_world(s.station));
   read_map_section(s, root, dir);
   check_scenario_geometry(s, root);
+  check_success_test(s, root);
   return s;
 }
 

@@ -47,10 +47,28 @@ class SubstepStages final : public SubstepHandler {
   State& s_;
 };
 
-void record_contacts(State& s, const ContactSummary& c, double t) {
-  if (c.touching && !s.touching) s.contact_events.push_back({t, c.point_W, c.normal_W, c.impulse});
+// The point of the hull's axis (the segment between its end caps' centres) nearest p_W.
+Vec3 hull_axis_point(const Model& m, const BodyState& b, const Vec3& p_W) {
+  const HullDef& hull = m.vehicle.hull;
+  const double half = std::max(0.0, 0.5 * (hull.length - hull.diameter));
+  const Vec3 c_W = b.p_W + b.q_WB * hull.center_B, e_W = b.q_WB * Vec3::UnitX();
+  return c_W + std::clamp((p_W - c_W).dot(e_W), -half, half) * e_W;
+}
+
+// One substep's contacts. The contact impulse is what the station did to the hull's momentum:
+// Bullet's update is v' = v + h a + J / m_b, so J = m_b (v' - v - h a) (normal and friction,
+// net over all contact points; opposing points squeezing a wedged hull cancel out).
+void record_contacts(const Model& m, State& s, const ContactSummary& c, double t, double h, const Vec3& v_before) {
+  Vec3 dv = s.body.v_half_W - v_before - h * s.body.a_W;
+  if (m.sim.mode == Mode::kPlanar) dv.z() = 0.0;  // Bullet's linear factor locks z
+  const double J = c.touching ? m.bullet_mass * dv.norm() : 0.0;
+  if (c.touching && !s.touching)
+    s.contact_events.push_back({t, c.point_W, c.normal_W, J, v_before.norm(), c.static_index,
+                                hull_axis_point(m, s.body, c.point_W)});
   s.touching = c.touching;
   s.contact_impulse += c.impulse;
+  s.max_contact_impulse = std::max(s.max_contact_impulse, J);
+  if (c.touching) s.contact_time += h;
 }
 
 bool body_is_sane(const BodyState& b) {
@@ -111,11 +129,14 @@ void Simulator::step(State& s, std::span<const double> commands) {
   if (s.step == 0 && s.t == 0.0) world_->clear_contacts();  // a fresh episode keeps no contact cache
   s.contact_events.clear();
   s.contact_impulse = 0.0;
+  s.max_contact_impulse = 0.0;
+  s.contact_time = 0.0;
   SubstepStages stages(m, s);
   for (int k = 0; k < m.substeps_per_control; ++k) {
+    const Vec3 v_before = s.body.v_half_W;
     world_->substep(h, stages);        // thrusters -> current -> hydrodynamics -> Bullet
     world_->store(s.body);
-    if (!m.static_meshes.empty()) record_contacts(s, world_->contacts(), s.t + (k + 1) * h);
+    if (!m.static_meshes.empty()) record_contacts(m, s, world_->contacts(), s.t + (k + 1) * h, h, v_before);
     for (double T : s.thrust) s.energy += std::fabs(T) * h;  // thrust held over this substep
     s.tau_thrust_B = thruster_stage(m.vehicle, m.allocation, s.commands, s.rpm, s.thrust, h);
     current_advance(m.current, s.current, h);

@@ -9,6 +9,7 @@
 
 #include "docksim/kinematics.h"
 #include "task/env_sensors.h"
+#include "task/success_tracker.h"
 
 namespace docksim {
 
@@ -95,6 +96,8 @@ DockingEnv::DockingEnv(std::shared_ptr<const ScenarioDef> scenario)
   n_norm_.assign(actuated_.size(), 0.0);
   thrust_act_.assign(actuated_.size(), 0.0);
   info_.reward_terms = reward_terms(t.reward, model_->sim.mode);
+  success_ = std::make_unique<SuccessTracker>();
+  classifier_ = std::make_unique<ContactClassifier>(*scenario_);
   rng_.seed(derive_seed(scenario_->seed, /*stream: spawns*/ 2));
 }
 
@@ -136,7 +139,8 @@ StepResult DockingEnv::start(const Vec3& p_S, double yaw_S, std::uint64_t curren
   Vec6 eta0;
   eta0 << frame_.to_world(p_S), e;
   state_ = sim_->initial_state(eta0, Vec6::Zero(), current_seed);
-  contacts_ = 0;
+  success_->reset();
+  info_.contact = ContactQuality{};
   if (sensors_) sensors_->reset(derive_seed(current_seed, /*stream: range noise*/ 3));
   return observe(0.0, false, false);
 }
@@ -151,15 +155,18 @@ StepResult DockingEnv::step(std::span<const double> action) {
     commands_[actuated_[i]] = std::clamp(action[i], -1.0, 1.0);
   }
   sim_->step(state_, commands_);
-  contacts_ += static_cast<int>(state_.contact_events.size());
+  accumulate(info_.contact, state_, *classifier_);
 
   const TaskDef& t = scenario_->task;
   const Mode mode = model_->sim.mode;
+  const DockingDef& dock = scenario_->station.docking;
   const Vec3 rel = nose_rel_S();
-  const Vec3 goal = scenario_->station.docking.goal_S;
+  const Vec3 goal = dock.goal_S;
   const Vec3 e = euler_from_quat(Quat(frame_.R_WS.transpose() * state_.body.q_WB.toRotationMatrix()));
-  const bool inside = in_docking_region(scenario_->station.docking, rel + goal, mode);
-  const bool success = docking_success(scenario_->station.docking, rel + goal, e(2), e(1), mode);
+  const bool inside = in_docking_region(dock, rel + goal, mode);
+  const Vec6 n = nu(state_);
+  const double nose_speed = (n.head<3>() + n.tail<3>().cross(model_->vehicle.nose_B)).norm();
+  const bool success = success_->update(dock.success, in_success_pose(dock, rel + goal, e(2), e(1), mode), nose_speed);
   bool left = false;
   for (int i = 0; i < (mode == Mode::kSixDof ? 3 : 2); ++i) {
     const double x = rel(i) + goal(i);
@@ -233,9 +240,12 @@ StepResult DockingEnv::observe(double reward_value, bool terminated, bool trunca
 
   info_.steps = static_cast<int>(state_.step);
   info_.distance = six ? rel.norm() : std::hypot(rel.x(), rel.y());
-  info_.inside_region = in_docking_region(scenario_->station.docking, rel + scenario_->station.docking.goal_S, mode);
+  const DockingDef& dock = scenario_->station.docking;
+  info_.inside_region = in_docking_region(dock, rel + dock.goal_S, mode);
+  info_.inside_capture = dock.capture.contains(rel + dock.goal_S, mode);
+  info_.held_steps = success_->held();
+  info_.arrival_speed = success_->arrival_speed();
   info_.success = info_.reason == EndReason::kDocked;
-  info_.contacts = contacts_;
   info_.energy = state_.energy;
   if (state_.step == 0) {
     info_.reason = EndReason::kNone;
