@@ -20,6 +20,7 @@ nlohmann::json episode_json(const EpisodeRecord& r) {
                       {"return", r.ret},
                       {"energy_Ns", r.energy},
                       {"final_distance_m", r.final_distance},
+                      {"start_nose_m", {r.start_nose.x(), r.start_nose.y(), r.start_nose.z()}},
                       {"final_nose_m", {r.final_nose.x(), r.final_nose.y(), r.final_nose.z()}},
                       {"inside_capture", r.inside_capture},
                       {"arrival_speed_mps", num(r.arrival_speed)},

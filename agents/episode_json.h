@@ -8,7 +8,7 @@
 
 namespace docksim::agents {
 
-// {episode, success, reason, steps, time_s, return, energy_Ns, final_distance_m, final_nose_m,
+// {episode, success, reason, steps, time_s, return, energy_Ns, final_distance_m, start_nose_m, final_nose_m,
 //  inside_capture, arrival_speed_mps, contacts, contact_time_s, max_impulse_Ns,
 //  first_contact_speed_mps, contacts_outside, contacts_mouth, contacts_cone, contacts_bore,
 //  contacts_map}; NaN becomes null.

@@ -12,6 +12,7 @@ EpisodeRecord run_episode(DockingEnv& env, Controller& controller, std::optional
   controller.reset();
   if (observer) observer(env, r, {});
   EpisodeRecord rec;
+  rec.start_nose = env.nose_rel_S();
   while (true) {
     const std::vector<double> a = controller.act(r.obs);
     r = env.step(a);

@@ -22,7 +22,8 @@ struct EpisodeRecord {
   ContactQuality contact;     // contacts (contact_quality.h)
   double energy = 0.0;        // [N s]
   double final_distance = 0.0;
-  Vec3 final_nose = Vec3::Zero();   // [m] nose relative to the goal, station frame, at the end
+  Vec3 start_nose = Vec3::Zero();   // [m] nose relative to the goal, station frame, at the start
+  Vec3 final_nose = Vec3::Zero();   // [m] the same at the end
   bool inside_capture = false;      // the nose in the capture volume at the end
   double arrival_speed = 0.0;       // [m/s] nose speed entering the success pose (NaN: not in it)
 };

@@ -60,7 +60,9 @@ check "failed runs leave no output behind" $?
 check "validate the paper scenario" $?
 grep -q "station mesh .*2688 triangles" "$tmp/val.txt" && grep -q "actions       surge, lat_rear, lat_front" "$tmp/val.txt"
 check "validate summarises the station and the actions" $?
-for s in paper-2d-anderlini pyramid-3d currents-gauss-markov custom-mesh; do
+grep -q "success       capture: nose in the cylinder x \[-1.8, 0\] m, radius 0.16 m" "$tmp/val.txt"
+check "validate names the success test (the bore)" $?
+for s in paper-2d-anderlini pyramid-3d currents-gauss-markov custom-mesh cross-current-2d cross-current-gm-2d cross-current-3d; do
   "$bin" validate "$root/scenarios/$s.yaml" > /dev/null
   check "validate $s" $?
 done
@@ -85,5 +87,21 @@ expect_error "run with zero episodes" "--episodes must be >= 1" "$bin" run "$roo
 sed -e 's/  max_steps: 150 .*/  max_steps: -3/' -e "s|\.\./assets|$root/assets|" "$root/scenarios/paper-2d.yaml" > "$tmp/bad_scenario.yaml"
 expect_error "bad scenario value" "bad_scenario.yaml:11:14: time.max_steps: out of range (got -3, expected >= 1)" \
   "$bin" validate "$tmp/bad_scenario.yaml"
+# A capture volume through the tube's wall, one beside the station, a misspelt shape, and a
+# colliding station without one: one message each with file, line and key, exit 2.
+sed -e "s|\.\./assets|$root/assets|" -e 's/radius: 0.16, x_range/radius: 0.18, x_range/' "$root/scenarios/paper-2d.yaml" > "$tmp/wall.yaml"
+expect_error "capture volume through the walls" "wall.yaml:29:21: station.docking.capture_volume: cuts through the station's walls" \
+  "$bin" validate "$tmp/wall.yaml"
+sed -e "s|\.\./assets|$root/assets|" -e 's/x_range: \[-1.8, 0.0\]}/x_range: [-1.8, 0.0], axis: [0.5, 0.0]}/' "$root/scenarios/paper-2d.yaml" > "$tmp/beside.yaml"
+expect_error "capture volume beside the station" "beside.yaml:29:21: station.docking.capture_volume: reaches outside the station mesh" \
+  "$bin" run "$tmp/beside.yaml" --out "$tmp/never"
+sed -e "s|\.\./assets|$root/assets|" -e 's/shape: cylinder/shape: tube/' "$root/scenarios/paper-2d.yaml" > "$tmp/shape.yaml"
+expect_error "capture volume shape" "shape.yaml:29:29: station.docking.capture_volume.shape: unknown capture volume shape (got 'tube'" \
+  "$bin" validate "$tmp/shape.yaml"
+sed -e "s|\.\./assets|$root/assets|" -e '/capture_volume:/d' -e 's/success: {type: capture, /success: {/' "$root/scenarios/paper-2d.yaml" > "$tmp/none.yaml"
+expect_error "colliding station without a capture volume" "station.docking: a station with collisions needs a capture volume" \
+  "$bin" validate "$tmp/none.yaml"
+[ ! -e "$tmp/never" ]
+check "bad capture volumes write nothing" $?
 
 finish "cli"
