@@ -26,3 +26,14 @@ target_link_libraries(docksim_bench_render PRIVATE docksim_scene benchmark::benc
 add_executable(docksim_bench_rl rl_bench.cpp)
 target_compile_definitions(docksim_bench_rl PRIVATE DOCKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(docksim_bench_rl PRIVATE docksim_rl benchmark::benchmark)
+
+# MuJoCo peer: the same DeepLeng in MuJoCo 2.2.2 (Debian libmujoco-dev), side by side with
+# docksim's environment in one run. Built when MuJoCo is found at configure time.
+find_package(mujoco QUIET)
+if(mujoco_FOUND)
+  add_executable(docksim_bench_mujoco mujoco_peer_bench.cpp)
+  target_compile_definitions(docksim_bench_mujoco PRIVATE DOCKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(docksim_bench_mujoco PRIVATE docksim mujoco::mujoco fmt::fmt benchmark::benchmark)
+else()
+  message(STATUS "MuJoCo not found (Debian: libmujoco-dev): bench/docksim_bench_mujoco is not built")
+endif()

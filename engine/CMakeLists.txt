@@ -17,6 +17,8 @@ add_library(docksim
   src/sim/body_acceleration.cpp
   src/sim/simulator.cpp
   src/physics/physics_world.cpp
+  src/physics/free_motion.cpp
+  src/physics/capsule_triangle.cpp
   src/mesh/mesh_loader.cpp
   src/station/station.cpp
   src/station/station_geometry.cpp
@@ -36,6 +38,8 @@ add_library(docksim
   src/task/vec_env.cpp
 )
 target_include_directories(docksim PUBLIC include PRIVATE src)
+# Bit-identical to Bullet's own step only without floating-point contraction (free_motion.h).
+set_source_files_properties(src/physics/free_motion.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 target_link_libraries(docksim
   PUBLIC Eigen3::Eigen docksim_flags
   PRIVATE PkgConfig::BULLET assimp::assimp yaml-cpp fmt::fmt)

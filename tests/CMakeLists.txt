@@ -20,6 +20,7 @@ add_executable(docksim_tests
   test_station_contacts.cpp
   test_reward.cpp
   test_success.cpp
+  test_free_motion.cpp
   test_env.cpp
   test_vec_env.cpp
 )

@@ -18,6 +18,7 @@ packages=(
   libpng-dev zlib1g-dev
   libgtest-dev libgmock-dev googletest
   libbenchmark-dev
+  libmujoco-dev                        # the MuJoCo peer of bench/mujoco_peer_bench.cpp
   python3-numpy python3-matplotlib
 )
 

@@ -18,6 +18,8 @@ struct SimDef {
   double control_step = 0.5;     // command hold time [s]; an integer multiple of physics_step
   double water_density = 1028.0; // rho [kg/m^3]
   double gravity = 9.81;         // g [m/s^2]
+  bool free_motion = true;       // far from collision objects, step without Bullet's world
+                                 // (simulator.h; bit-identical, faster); false: always Bullet
 };
 SimDef default_sim_def();
 

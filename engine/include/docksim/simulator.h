@@ -17,10 +17,18 @@
 // v_{k+1/2}; the pre-tick callback reconstructs v_k = v_{k-1/2} + (h/2) a_{k-1}, evaluates the
 // acceleration a_k there, and Bullet's same update becomes the second-order leapfrog scheme
 // x_{k+1} = x_k + h v_{k+1/2}. nu(State) reports v_k at the step boundary.
+//
+// Free water. When the hull cannot touch any static body during a control step (its bounds
+// after every substep at least 5 cm from the bounds of every station cell, obstacle and the
+// seabed), the substeps skip Bullet's collision machinery (free_motion.h): the same operations
+// on the same body, bit for bit the same result, several times faster. A step that comes near
+// is redone through Bullet from the state before it. SimDef::free_motion = false turns it off.
 #pragma once
 
 #include <memory>
 #include <span>
+
+#include <Eigen/Geometry>
 
 #include "docksim/model.h"
 #include "docksim/state.h"
@@ -48,8 +56,17 @@ class Simulator {
   const Model& model() const { return *model_; }
 
  private:
+  static constexpr double kClearance = 0.05;  // [m] free water: the hull this far from every static body
+  // The substeps of one control step, through Bullet's world or the free path; false if the
+  // state diverged. swept (free path) grows to the hull's bounds after every substep.
+  bool run_substeps(State& s, bool free, Eigen::AlignedBox3d* swept);
+  Eigen::AlignedBox3d hull_box(const BodyState& b) const;   // the hull capsule's bounds [m]
+  Eigen::AlignedBox3d reach_box(const BodyState& b) const;  // where it might get this step
+
   std::shared_ptr<const Model> model_;
   std::unique_ptr<PhysicsWorld> world_;
+  double max_accel_ = 0.0;  // [m/s^2] reach_box's bound
+  State saved_;             // the state before a free step, to redo it with Bullet
 };
 
 }  // namespace docksim

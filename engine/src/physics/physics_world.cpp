@@ -8,6 +8,9 @@
 
 #include <btBulletDynamicsCommon.h>
 
+#include "physics/capsule_triangle.h"
+#include "physics/free_motion.h"
+
 static_assert(sizeof(btScalar) == 8, "docksim links Bullet's float64 build (pkg-config bullet-float64)");
 
 namespace docksim {
@@ -20,6 +23,9 @@ Vec3 from_bt(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
 }  // namespace
 
 struct PhysicsWorld::Impl {
+  // The hull's capsules against mesh triangles: docksim's exact pair test (capsule_triangle.h),
+  // registered in the dispatcher below (declared first: the dispatcher keeps pointers to them).
+  CapsuleTriangleAlgorithm::CreateFunc capsule_triangle, triangle_capsule;
   btDefaultCollisionConfiguration config;
   btCollisionDispatcher dispatcher{&config};
   btDbvtBroadphase broadphase;
@@ -35,10 +41,14 @@ struct PhysicsWorld::Impl {
   std::vector<std::unique_ptr<btTriangleMesh>> tri_meshes;
   std::vector<std::unique_ptr<btBvhTriangleMeshShape>> tri_shapes;
   std::vector<std::unique_ptr<btRigidBody>> statics;
+  std::vector<Eigen::AlignedBox3d> static_boxes;  // their bounds, margins included [m]
   SubstepHandler* handler = nullptr;
 
   explicit Impl(const Model& m)
       : hull_shape(/*enableDynamicAabbTree=*/true) {
+    triangle_capsule.m_swapped = true;
+    dispatcher.registerCollisionCreateFunc(CAPSULE_SHAPE_PROXYTYPE, TRIANGLE_SHAPE_PROXYTYPE, &capsule_triangle);
+    dispatcher.registerCollisionCreateFunc(TRIANGLE_SHAPE_PROXYTYPE, CAPSULE_SHAPE_PROXYTYPE, &triangle_capsule);
     world.setGravity(btVector3(0, 0, 0));  // weight and buoyancy are in g(eta)
     world.setForceUpdateAllAabbs(false);   // the station never moves: do not refresh its AABBs every substep
     btContactSolverInfo& solver_info = world.getSolverInfo();
@@ -114,6 +124,9 @@ struct PhysicsWorld::Impl {
       auto rb = std::make_unique<btRigidBody>(info);
       rb->setUserIndex(index);  // which Model::static_meshes entry a contact is with
       world.addRigidBody(rb.get());
+      btVector3 lo, hi;
+      rb->getCollisionShape()->getAabb(rb->getWorldTransform(), lo, hi);
+      static_boxes.emplace_back(from_bt(lo), from_bt(hi));
       tri_meshes.push_back(std::move(tm));
       tri_shapes.push_back(std::move(shape));
       statics.push_back(std::move(rb));
@@ -124,13 +137,7 @@ struct PhysicsWorld::Impl {
     auto* self = static_cast<Impl*>(w->getWorldUserInfo());
     btRigidBody& b = *self->body;
     b.clearForces();
-    const btTransform& X = b.getWorldTransform();
-    const btQuaternion q = X.getRotation();
-    BodyKinematics k{from_bt(X.getOrigin()), Quat(q.w(), q.x(), q.y(), q.z()),
-                     from_bt(b.getLinearVelocity()), from_bt(b.getAngularVelocity())};
-    const BodyForces f = self->handler->forces(k);
-    b.applyCentralForce(to_bt(f.force_W));
-    b.applyTorque(to_bt(f.torque_W));
+    apply_forces(b, self->handler->forces(bullet_kinematics(b)));  // as free_substep() does
   }
 };
 
@@ -196,6 +203,16 @@ void PhysicsWorld::clear_contacts() {
   btOverlappingPairCache* cache = impl_->world.getBroadphase()->getOverlappingPairCache();
   cache->cleanProxyFromPairs(impl_->body->getBroadphaseHandle(), &impl_->dispatcher);
 }
+
+void PhysicsWorld::free_substep(double h, SubstepHandler& handler) { docksim::free_substep(*impl_->body, h, handler); }
+
+bool PhysicsWorld::clear_of_statics(const Eigen::AlignedBox3d& box) const {
+  for (const auto& b : impl_->static_boxes)
+    if (b.intersects(box)) return false;
+  return true;
+}
+
+bool PhysicsWorld::has_statics() const { return !impl_->static_boxes.empty(); }
 
 void PhysicsWorld::substep(double h, SubstepHandler& handler) {
   impl_->handler = &handler;

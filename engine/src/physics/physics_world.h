@@ -7,6 +7,8 @@
 
 #include <memory>
 
+#include <Eigen/Geometry>
+
 #include "docksim/model.h"
 #include "docksim/state.h"
 
@@ -54,6 +56,12 @@ class PhysicsWorld {
   void store(BodyState& body) const;
   // One Bullet step of h seconds; calls handler.forces() from the pre-tick callback.
   void substep(double h, SubstepHandler& handler);
+  // The same step without collision detection and contact solving (free_motion.h): bit-identical
+  // to substep() while the vehicle touches nothing; the caller makes sure it does not.
+  void free_substep(double h, SubstepHandler& handler);
+  // True if the box is clear of every static body's bounds (margins included).
+  bool clear_of_statics(const Eigen::AlignedBox3d& box) const;
+  bool has_statics() const;
   // Contacts of the vehicle found in the last substep.
   ContactSummary contacts() const;
   // Forgets cached contact points (after a reset: warm starting must not carry over).

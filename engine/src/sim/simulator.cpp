@@ -80,7 +80,15 @@ bool body_is_sane(const BodyState& b) {
 }  // namespace
 
 Simulator::Simulator(std::shared_ptr<const Model> model)
-    : model_(std::move(model)), world_(std::make_unique<PhysicsWorld>(*model_)) {}
+    : model_(std::move(model)), world_(std::make_unique<PhysicsWorld>(*model_)) {
+  // A bound on the acceleration for the reach of a control step (reach_box): all thrust on the
+  // lightest axis, and up to 2 m/s of current to catch up with within a step. Only a hint: the
+  // swept bounds after the step decide.
+  const Mat6 M = model_->hydro.M_RB + model_->hydro.M_A;
+  double thrust = 0;
+  for (const auto& t : model_->vehicle.thrusters) thrust += t.max_thrust;
+  max_accel_ = thrust / std::min({M(0, 0), M(1, 1), M(2, 2)}) + 2.0 / model_->sim.control_step;
+}
 
 Simulator::~Simulator() = default;
 
@@ -123,10 +131,36 @@ void Simulator::step(State& s, std::span<const double> commands) {
   }
   if (s.status != SimStatus::kOk) return;
 
-  const BodyState before = s.body;
-  const double h = m.sim.physics_step;
   world_->load(s.body);
   if (s.step == 0 && s.t == 0.0) world_->clear_contacts();  // a fresh episode keeps no contact cache
+  // Free water: the step without Bullet's world (free_motion.h, bit-identical to it) when the
+  // hull cannot reach a static body; its result stands only if the hull's bounds over every
+  // substep stayed clear of them, else the step is redone with Bullet from the saved state.
+  const bool statics = world_->has_statics();
+  bool free = m.sim.free_motion && (!statics || world_->clear_of_statics(reach_box(s.body)));
+  if (free && statics) saved_ = s;
+  if (free) {
+    Eigen::AlignedBox3d swept = hull_box(s.body);
+    const bool ok = run_substeps(s, true, &swept);
+    swept.extend(swept.min() - Vec3::Constant(kClearance)).extend(swept.max() + Vec3::Constant(kClearance));
+    if (statics && (!ok || !world_->clear_of_statics(swept))) {
+      s = saved_;
+      world_->load(s.body);
+      free = false;
+    } else if (!ok) {
+      return;
+    }
+  }
+  s.free_step = free;
+  if (!free && !run_substeps(s, false, nullptr)) return;
+  s.step += 1;
+  s.t = static_cast<double>(s.step) * m.sim.control_step;
+}
+
+bool Simulator::run_substeps(State& s, bool free, Eigen::AlignedBox3d* swept) {
+  const Model& m = *model_;
+  const BodyState before = s.body;
+  const double h = m.sim.physics_step;
   s.contact_events.clear();
   s.contact_impulse = 0.0;
   s.max_contact_impulse = 0.0;
@@ -134,9 +168,15 @@ void Simulator::step(State& s, std::span<const double> commands) {
   SubstepStages stages(m, s);
   for (int k = 0; k < m.substeps_per_control; ++k) {
     const Vec3 v_before = s.body.v_half_W;
-    world_->substep(h, stages);        // thrusters -> current -> hydrodynamics -> Bullet
+    if (free) world_->free_substep(h, stages);  // thrusters -> current -> hydrodynamics -> integration
+    else world_->substep(h, stages);            // the same through Bullet's world, with contacts
     world_->store(s.body);
-    if (!m.static_meshes.empty()) record_contacts(m, s, world_->contacts(), s.t + (k + 1) * h, h, v_before);
+    if (free) {
+      s.touching = false;
+      if (swept) swept->extend(hull_box(s.body));
+    } else if (!m.static_meshes.empty()) {
+      record_contacts(m, s, world_->contacts(), s.t + (k + 1) * h, h, v_before);
+    }
     for (double T : s.thrust) s.energy += std::fabs(T) * h;  // thrust held over this substep
     s.tau_thrust_B = thruster_stage(m.vehicle, m.allocation, s.commands, s.rpm, s.thrust, h);
     current_advance(m.current, s.current, h);
@@ -145,11 +185,28 @@ void Simulator::step(State& s, std::span<const double> commands) {
       s.body = before;
       s.status = SimStatus::kDiverged;
       s.warning = fmt::format("physics diverged at t = {:.3f} s (non-finite or runaway velocity)", s.t + k * h);
-      return;
+      return false;
     }
   }
-  s.step += 1;
-  s.t = static_cast<double>(s.step) * m.sim.control_step;
+  return true;
+}
+
+Eigen::AlignedBox3d Simulator::hull_box(const BodyState& b) const {
+  const HullDef& hull = model_->vehicle.hull;
+  const double r = 0.5 * hull.diameter, half = std::max(0.0, 0.5 * hull.length - r);
+  const Vec3 c = b.p_W + b.q_WB * hull.center_B, e = b.q_WB * Vec3(half, 0.0, 0.0);
+  Eigen::AlignedBox3d box(c - e, c - e);
+  box.extend(c + e);
+  return {box.min() - Vec3::Constant(r), box.max() + Vec3::Constant(r)};
+}
+
+Eigen::AlignedBox3d Simulator::reach_box(const BodyState& b) const {
+  const Model& m = *model_;
+  const double T = m.sim.control_step;
+  const double reach = 0.5 * m.vehicle.hull.length + m.vehicle.hull.center_B.norm() + kClearance +
+                       (b.v_half_W.norm() + max_accel_ * T) * T;
+  const Vec3 c = b.p_W;
+  return {c - Vec3::Constant(reach), c + Vec3::Constant(reach)};
 }
 
 }  // namespace docksim
