@@ -18,6 +18,15 @@ std::vector<double> Agent::take_losses() {
   return last_losses_;
 }
 
+void Agent::both(const std::function<void()>& a, const std::function<void()>& b) {
+  if (!pool_ || pool_->size() < 2) {
+    a();
+    b();
+    return;
+  }
+  pool_->run(2, [&](int i) { i == 0 ? a() : b(); });
+}
+
 void Agent::record_losses(std::initializer_list<double> values) {
   if (loss_sum_.size() != values.size()) loss_sum_.assign(values.size(), 0.0);
   std::size_t i = 0;

@@ -6,11 +6,13 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <initializer_list>
 #include <string>
 #include <vector>
 
 #include "archive.h"
+#include "docksim/thread_pool.h"
 #include "nn/mlp.h"
 #include "obs_normalizer.h"
 #include "policy_file.h"
@@ -34,6 +36,9 @@ class Agent {
   virtual std::string algorithm() const = 0;
   virtual int num_envs() const { return 1; }
   ObsNormalizer& normalizer() { return norm_; }
+  // Threads for work that splits exactly in two (the twin critics); null: one thread. The
+  // results do not depend on it.
+  void set_thread_pool(ThreadPool* pool) { pool_ = pool; }
 
   // Exploration actions [A, N] for the raw observations [D, N].
   virtual void act(const nn::Matrix& obs, nn::Matrix& actions) = 0;
@@ -56,8 +61,11 @@ class Agent {
   void load_common(const Archive& ar);
   // The policy-file view of a network whose parameters are `net` (tensors renamed "policy.").
   PolicyFile policy_from(nn::Mlp& net, int take, const std::string& squash) const;
+  // a() and b() side by side on the pool (they must share no state), else one after the other.
+  void both(const std::function<void()>& a, const std::function<void()>& b);
 
   ObsNormalizer norm_;
+  ThreadPool* pool_ = nullptr;
   std::vector<double> loss_sum_, last_losses_;
   std::int64_t loss_count_ = 0;
 };

@@ -105,8 +105,9 @@ void SacAgent::update() {
   policy_.forward_sample(next_n_, rng_);
   next_a_ = policy_.action();
   next_logp_ = policy_.log_prob();
-  const auto q1_next = q1_target_.forward(next_n_, next_a_);
-  const auto q2_next = q2_target_.forward(next_n_, next_a_);
+  // (the twin critics side by side on two threads: they share nothing)
+  both([&] { q1_target_.forward(next_n_, next_a_); }, [&] { q2_target_.forward(next_n_, next_a_); });
+  const auto q1_next = q1_target_.q(), q2_next = q2_target_.q();
   y_.resize(B);
   for (nn::Index j = 0; j < B; ++j) {
     const double soft_q = std::min(q1_next(j), q2_next(j)) - alpha * next_logp_(j);
@@ -114,8 +115,10 @@ void SacAgent::update() {
   }
 
   // ---- 4. critics (SB3: 0.5 × the sum of the two MSEs) ------------------------------------
-  const double critic_loss = nn::critic_loss<float>(q1_, obs_n_, batch_.actions, y_, 0.5) +
-                             nn::critic_loss<float>(q2_, obs_n_, batch_.actions, y_, 0.5);
+  double loss1 = 0, loss2 = 0;
+  both([&] { loss1 = nn::critic_loss<float>(q1_, obs_n_, batch_.actions, y_, 0.5); },
+       [&] { loss2 = nn::critic_loss<float>(q2_, obs_n_, batch_.actions, y_, 0.5); });
+  const double critic_loss = loss1 + loss2;
   const double q_mean = q1_.q().cast<double>().mean();
   critic_opt_.step();
 

@@ -92,15 +92,18 @@ void Td3Agent::update() {
                                       c_.target_noise_clip);
       next_a_(i, j) = std::clamp(next_a_(i, j) + static_cast<float>(noise), -1.0f, 1.0f);
     }
-  const auto q1_next = q1_target_.forward(next_n_, next_a_);
-  const auto q2_next = q2_target_.forward(next_n_, next_a_);
+  // (the twin critics side by side on two threads: they share nothing)
+  both([&] { q1_target_.forward(next_n_, next_a_); }, [&] { q2_target_.forward(next_n_, next_a_); });
+  const auto q1_next = q1_target_.q(), q2_next = q2_target_.q();
   y_.resize(B);
   for (nn::Index j = 0; j < B; ++j)
     y_(j) = batch_.rewards(j) + static_cast<float>(c_.gamma) * (1.0f - batch_.dones(j)) * std::min(q1_next(j), q2_next(j));
 
   // ---- both critics regress onto y (one optimiser over both, as SB3) ---------------------
-  const double critic_loss = nn::critic_loss<float>(q1_, obs_n_, batch_.actions, y_) +
-                             nn::critic_loss<float>(q2_, obs_n_, batch_.actions, y_);
+  double loss1 = 0, loss2 = 0;
+  both([&] { loss1 = nn::critic_loss<float>(q1_, obs_n_, batch_.actions, y_); },
+       [&] { loss2 = nn::critic_loss<float>(q2_, obs_n_, batch_.actions, y_); });
+  const double critic_loss = loss1 + loss2;
   const double q_mean = q1_.q().cast<double>().mean();
   critic_opt_.step();
 

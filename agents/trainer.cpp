@@ -13,6 +13,7 @@
 #include "docksim/csv_io.h"
 #include "docksim/error.h"
 #include "docksim/random.h"
+#include "docksim/thread_pool.h"
 
 namespace docksim::agents {
 
@@ -27,6 +28,7 @@ ConfigFields run_fields(RunConfig& c) {
       {"train.eval_episodes", &t.eval_episodes, "episodes per evaluation (paper: 10)"},
       {"train.checkpoint_every", &t.checkpoint_every, "steps between checkpoints (0: end only)"},
       {"train.recent_episodes", &t.recent_episodes, "episodes in the progress line's averages"},
+      {"train.threads", &t.threads, "worker threads (environments in parallel, twin critics side by side); results do not depend on it"},
   };
   for (auto& x : td3_fields(c.td3)) f.push_back(x);
   for (auto& x : sac_fields(c.sac)) f.push_back(x);
@@ -119,8 +121,9 @@ TrainResult train(const RunConfig& cfg, const TrainOptions& o) {
   const auto t0 = Clock::now();
   const TrainerConfig& tc = cfg.train;
   const auto seed = static_cast<std::uint64_t>(tc.seed);
-  if (tc.steps < 1 || tc.eval_episodes < 1 || tc.eval_every < 0 || tc.checkpoint_every < 0)
-    throw std::invalid_argument("train.steps and train.eval_episodes must be >= 1, *_every >= 0");
+  if (tc.steps < 1 || tc.eval_episodes < 1 || tc.eval_every < 0 || tc.checkpoint_every < 0 || tc.threads < 1)
+    throw std::invalid_argument("train.steps, train.eval_episodes and train.threads must be >= 1, *_every >= 0");
+  ThreadPool pool(static_cast<int>(tc.threads));
 
   // ---- environments and agent -------------------------------------------------------------
   auto eval_env = o.make_env();
@@ -131,6 +134,7 @@ TrainResult train(const RunConfig& cfg, const TrainOptions& o) {
                                               act_space.low[i], act_space.high[i]));
   const auto D = static_cast<nn::Index>(obs_space.size()), A = static_cast<nn::Index>(act_space.size());
   std::unique_ptr<Agent> agent = make_agent(cfg, D, A);
+  agent->set_thread_pool(&pool);
   const int N = agent->num_envs();
   std::vector<EnvSlot> slots(static_cast<std::size_t>(N));
   for (auto& s : slots) s.env = o.make_env();
@@ -157,8 +161,10 @@ TrainResult train(const RunConfig& cfg, const TrainOptions& o) {
     // ---- resume: checkpoint, logs cut back, episodes replayed -----------------------------
     const Archive ar = Archive::load(ckpt_path);
     nlohmann::json recorded = ar.meta.at("config"), now = config_json;
-    recorded.erase("train.steps");
-    now.erase("train.steps");
+    for (const char* free_key : {"train.steps", "train.threads"}) {  // neither changes the run's numbers
+      recorded.erase(free_key);
+      now.erase(free_key);
+    }
     if (recorded != now)
       for (auto& [k, v] : now.items())
         if (!recorded.contains(k) || recorded[k] != v)
@@ -238,7 +244,9 @@ TrainResult train(const RunConfig& cfg, const TrainOptions& o) {
     p.action_space = act_space;
     p.scenario_file = o.scenario_file;
     p.scenario_sha256 = o.scenario_sha256;
-    p.training = {{"seed", tc.seed}, {"steps", step}, {"config", config_json}};
+    nlohmann::json numbers = config_json;  // what decides the network: not the thread count
+    numbers.erase("train.threads");
+    p.training = {{"seed", tc.seed}, {"steps", step}, {"config", numbers}};
     return p;
   };
   // periodic: an evaluation on the train.eval_every schedule, the only ones that select
@@ -302,19 +310,26 @@ TrainResult train(const RunConfig& cfg, const TrainOptions& o) {
   // ---- the loop: act, step every env (episodes end and restart here), learn ---------------
   std::vector<double> rewards(static_cast<std::size_t>(N));
   std::vector<std::uint8_t> terminated(static_cast<std::size_t>(N)), truncated(static_cast<std::size_t>(N));
-  std::vector<double> a(static_cast<std::size_t>(A));
   double last_report = elapsed();
   report();
   bool evaluated_now = false, checkpointed_now = false;
+  std::vector<StepResult> results(static_cast<std::size_t>(N));
   while (step < tc.steps) {
     agent->act(obs, actions);
     const std::int64_t before = step;
     step += N;
+    // ---- every environment steps, in parallel (environment i on worker i mod T) ------------
+    pool.run(N, [&](int i) {
+      EnvSlot& s = slots[static_cast<std::size_t>(i)];
+      std::vector<double> a_i(static_cast<std::size_t>(A));
+      for (nn::Index k = 0; k < A; ++k) a_i[static_cast<std::size_t>(k)] = static_cast<double>(actions(k, i));
+      results[static_cast<std::size_t>(i)] = s.env->step(a_i);
+      s.actions.insert(s.actions.end(), a_i.begin(), a_i.end());
+    });
+    // ---- then, in order, the bookkeeping; an episode that ended is logged and restarted ----
     for (int i = 0; i < N; ++i) {
       EnvSlot& s = slots[static_cast<std::size_t>(i)];
-      for (nn::Index k = 0; k < A; ++k) a[static_cast<std::size_t>(k)] = static_cast<double>(actions(k, i));
-      const StepResult r = s.env->step(a);
-      s.actions.insert(s.actions.end(), a.begin(), a.end());
+      const StepResult& r = results[static_cast<std::size_t>(i)];
       s.ret += r.reward;
       ++s.length;
       rewards[static_cast<std::size_t>(i)] = r.reward;
@@ -323,7 +338,6 @@ TrainResult train(const RunConfig& cfg, const TrainOptions& o) {
       final_obs.col(i) = nn::ConstVecMap<float>(r.obs.data(), D);
       next_obs.col(i) = final_obs.col(i);
       if (!r.terminated && !r.truncated) continue;
-      // ---- an episode ended: log it, start the next seeded one -----------------------------
       ++episodes;
       train_log << step << "," << episodes << "," << csv_number(s.ret) << "," << s.length << "," << int(r.info.success)
                 << "," << csv_number(sps()) << "," << csv_number(wall_before + elapsed());

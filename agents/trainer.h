@@ -45,6 +45,9 @@ struct TrainerConfig {
   std::int64_t eval_episodes = 10;      // episodes per evaluation (paper: 10)
   std::int64_t checkpoint_every = 10000;  // steps between checkpoints (0: at the end only)
   std::int64_t recent_episodes = 20;    // window of the progress line's return and success rate
+  std::int64_t threads = 2;             // worker threads (the calling one included): environments
+                                        // stepped in parallel, the twin critics of TD3/SAC side by
+                                        // side; results are bit-identical for any value
 };
 
 struct RunConfig {

@@ -7,6 +7,8 @@
 // "env_steps" = environment steps per second, "updates" = gradient updates per second.
 #include <benchmark/benchmark.h>
 
+#include "docksim/thread_pool.h"
+
 #include <filesystem>
 
 #include "docksim/scenario.h"
@@ -63,11 +65,14 @@ void BM_EnvStep(benchmark::State& st) {
   rates(st, static_cast<double>(st.iterations()), 0);
 }
 
+// range(0): batch size; range(1): threads (the twin critics side by side on 2).
 void BM_Td3Update(benchmark::State& st) {
   Td3Config c;
   c.batch_size = st.range(0);
   c.learning_starts = 1 << 30;  // observe() only stores
   Td3Agent agent(c, 9, 3, 1);
+  ThreadPool pool(static_cast<int>(st.range(1)));
+  agent.set_thread_pool(&pool);
   fill(agent, 10000);
   for (auto _ : st) agent.update();
   rates(st, 0, static_cast<double>(st.iterations()));
@@ -78,6 +83,8 @@ void BM_SacUpdate(benchmark::State& st) {
   c.batch_size = st.range(0);
   c.learning_starts = 1 << 30;
   SacAgent agent(c, 9, 3, 1);
+  ThreadPool pool(static_cast<int>(st.range(1)));
+  agent.set_thread_pool(&pool);
   fill(agent, 10000);
   for (auto _ : st) agent.update();
   rates(st, 0, static_cast<double>(st.iterations()));
@@ -102,7 +109,8 @@ void BM_PpoRolloutUpdate(benchmark::State& st) {
   rates(st, 0, static_cast<double>(st.iterations()));
 }
 
-// `docksim train scenarios/paper-2d.yaml --algo td3 --steps 10000` with the default config.
+// `docksim train scenarios/paper-2d.yaml --algo td3 --steps 10000` with the default config
+// (range(0): train.threads).
 void BM_Td3Train1e4(benchmark::State& st) {
   const auto dir = std::filesystem::temp_directory_path() / "docksim_rl_bench";
   double steps = 0;
@@ -110,6 +118,7 @@ void BM_Td3Train1e4(benchmark::State& st) {
     RunConfig c;
     c.algo = "td3";
     c.train.steps = 10000;
+    c.train.threads = st.range(0);
     TrainOptions o;
     o.make_env = docking_env_factory(paper_2d());
     o.run_dir = dir.string();
@@ -122,9 +131,11 @@ void BM_Td3Train1e4(benchmark::State& st) {
 }  // namespace
 
 BENCHMARK(BM_EnvStep);
-BENCHMARK(BM_Td3Update)->Arg(100)->Arg(256)->ArgName("batch")->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_SacUpdate)->Arg(256)->ArgName("batch")->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Td3Update)->Args({100, 1})->Args({256, 1})->Args({100, 2})->Args({256, 2})->ArgNames({"batch", "threads"})
+    ->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_SacUpdate)->Args({256, 1})->Args({256, 2})->ArgNames({"batch", "threads"})->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK(BM_PpoRolloutUpdate)->Unit(benchmark::kMillisecond)->Iterations(3);
-BENCHMARK(BM_Td3Train1e4)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_Td3Train1e4)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
 BENCHMARK_MAIN();

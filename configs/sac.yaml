@@ -8,6 +8,7 @@ train:
   eval_episodes:             10                   # episodes per evaluation (paper: 10)
   checkpoint_every:          10000                # steps between checkpoints (0: end only)
   recent_episodes:           20                   # episodes in the progress line's averages
+  threads:                   2                    # worker threads: environments in parallel, twin critics side by side (results do not depend on it)
 sac:
   hidden_sizes:              [400, 300, 200, 100] # hidden layers of the policy and both critics (paper)
   activation:                relu                 # hidden activation: relu or tanh (paper: relu)

@@ -11,6 +11,7 @@ add_library(docksim
   src/thrusters/thrusters.cpp
   src/currents/current.cpp
   src/util/random.cpp
+  src/util/thread_pool.cpp
   src/sim/kinematics.cpp
   src/sim/model.cpp
   src/sim/state.cpp

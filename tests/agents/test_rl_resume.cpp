@@ -72,6 +72,23 @@ void check_resume(const std::string& algo, std::int64_t n) {
 }
 
 TEST(RlResume, Td3ResumeIsBitIdentical) { check_resume("td3", 700); }
+
+// The thread count changes nothing: TD3 and SAC (twin critics side by side) and PPO with four
+// environments (stepped in parallel) give the same bytes on 1 and 2 threads.
+TEST(RlThreads, OneAndTwoThreadsTrainTheSameRun) {
+  for (const char* algo : {"td3", "sac", "ppo"}) {
+    TempDir a("one"), b("two");
+    RunConfig c = tiny_config(algo, 600, 4);
+    c.ppo.num_envs = 4;
+    c.train.eval_every = 300;
+    c.train.eval_episodes = 2;
+    c.train.threads = 1;
+    train_toy(c, a.str());
+    c.train.threads = 2;
+    train_toy(c, b.str());
+    expect_same_runs(a.str(), b.str());
+  }
+}
 TEST(RlResume, Td3ResumedTwiceWithoutEvaluationsInBetweenIsBitIdentical) {
   // The second checkpoint comes after a resume that wrote no evaluation row: the recorded log
   // lengths must still be the files' lengths.

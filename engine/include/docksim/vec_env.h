@@ -8,15 +8,12 @@
 // are bit-identical to stepping the N environments one after another, for any thread count.
 #pragma once
 
-#include <condition_variable>
 #include <cstdint>
-#include <functional>
 #include <memory>
-#include <mutex>
-#include <thread>
 #include <vector>
 
 #include "docksim/env.h"
+#include "docksim/thread_pool.h"
 
 namespace docksim {
 
@@ -45,21 +42,9 @@ class VecEnv {
   const std::vector<VecStep>& step(const std::vector<std::vector<double>>& actions);
 
  private:
-  void run_parallel(const std::function<void(int)>& job);
-  void worker(int t);
-
   std::vector<std::unique_ptr<DockingEnv>> envs_;
   std::vector<VecStep> out_;
-  // Thread pool: worker t runs job(i) for i = t, t + T, t + 2T, ...
-  int workers_ = 1;                 // threads_.size() + 1 (the caller is worker 0)
-  std::vector<std::thread> threads_;
-  std::mutex mu_;
-  std::condition_variable cv_start_, cv_done_;
-  const std::function<void(int)>* job_ = nullptr;
-  std::uint64_t generation_ = 0;
-  int pending_ = 0;
-  bool stop_ = false;
-  std::exception_ptr error_;
+  std::unique_ptr<ThreadPool> pool_;  // environment i runs on worker i mod T
 };
 
 }  // namespace docksim

@@ -1,0 +1,44 @@
+// docksim — a fixed pool of worker threads for data-parallel loops, deterministic by design:
+// run(n, job) calls job(i) for every i in [0, n), worker t taking i = t, t + T, t + 2T, ...
+// (T workers, the calling thread is worker 0), and returns when all are done, rethrowing the
+// first exception. Which worker runs an index depends only on the index and T, and jobs that
+// share nothing give the same results for any T (the vector environment, the trainer's
+// environments, the twin critics).
+#pragma once
+
+#include <condition_variable>
+#include <cstdint>
+#include <exception>
+#include <functional>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace docksim {
+
+class ThreadPool {
+ public:
+  explicit ThreadPool(int workers);  // >= 1; workers - 1 threads are started
+  ~ThreadPool();
+  ThreadPool(const ThreadPool&) = delete;
+  ThreadPool& operator=(const ThreadPool&) = delete;
+
+  int size() const { return workers_; }
+  void run(int n, const std::function<void(int)>& job);
+
+ private:
+  void worker(int t);
+
+  int workers_ = 1;
+  std::vector<std::thread> threads_;
+  std::mutex mu_;
+  std::condition_variable cv_start_, cv_done_;
+  const std::function<void(int)>* job_ = nullptr;
+  int n_ = 0;
+  std::uint64_t generation_ = 0;
+  int pending_ = 0;
+  bool stop_ = false;
+  std::exception_ptr error_;
+};
+
+}  // namespace docksim
