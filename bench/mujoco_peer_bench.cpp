@@ -133,8 +133,7 @@ class MujocoPeer {
     if (six_) {
       R = Quat(q[3], q[4], q[5], q[6]).toRotationMatrix();
       in.nu << R.transpose() * Vec3(dq[0], dq[1], dq[2]), dq[3], dq[4], dq[5];  // free joint: omega in the body
-      in.phi = std::atan2(R(2, 1), R(2, 2));
-      in.theta = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
+      in.down_B = R.row(2).transpose();
     } else {
       R = Eigen::AngleAxisd(q[2], Vec3::UnitZ()).toRotationMatrix();
       const Vec3 v_B = R.transpose() * Vec3(dq[0], dq[1], 0.0);

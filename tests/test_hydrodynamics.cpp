@@ -98,6 +98,29 @@ TEST(Hydrodynamics, RestoringRightsATiltedVehicle) {
   EXPECT_EQ(g0.norm(), 0.0);
 }
 
+// The forms hydro_wrench uses (no matrices formed, no trigonometry) are the documented ones.
+TEST(Hydrodynamics, VectorFormsEqualTheMatrixForms) {
+  const VehicleDef v = test::deepleng();
+  const Weights w = weight_and_buoyancy(v, 1028, 9.81);
+  Mat6 M = Mat6::Random();
+  M = (M + M.transpose()).eval();
+  DampingDef d = v.damping;
+  d.linear += 0.1 * Mat6::Random();  // off-diagonal entries too
+  d.quadratic += 0.1 * Mat6::Random();
+  for (int k = 0; k < 50; ++k) {
+    const Vec6 nu = Vec6::Random();
+    EXPECT_LT((coriolis_times(M, nu) - coriolis_from_mass(M, nu) * nu).norm(), 1e-12 * (1 + (M * nu).norm()));
+    for (ForwardSpeedTerm t : {ForwardSpeedTerm::kSigned, ForwardSpeedTerm::kAbsolute}) {
+      d.forward_speed_term = t;
+      EXPECT_LT((damping_times(d, nu) - damping(d, nu) * nu).norm(), 1e-10);
+    }
+    const double phi = 1.5 * nu(3), theta = 1.5 * nu(4);
+    const Vec6 g = restoring(v.r_BoG_B, v.r_BoB_B, w.weight, 0.97 * w.buoyancy, phi, theta);
+    EXPECT_LT((restoring_from_down(v.r_BoG_B, v.r_BoB_B, w.weight, 0.97 * w.buoyancy, down_from_euler(phi, theta)) - g)
+                  .norm(), 1e-9);
+  }
+}
+
 TEST(Hydrodynamics, HydroWrenchVanishesWhenDriftingWithTheCurrent) {
   const HydroModel m = make_hydro_model(test::deepleng(), 1028, 9.81);
   HydroInputs in;

@@ -68,8 +68,7 @@ Vec6 CurrentObserver::predict(const Sample& from, const Vec6& tau, const Vec3& c
     in.nu = v;
     in.nu_c.head<3>() = R_SB.transpose() * c_S;
     in.nu_c_dot.head<3>() = -v.tail<3>().cross(in.nu_c.head<3>());  // a constant current seen from a turning body
-    in.phi = att(0);
-    in.theta = att(1);
+    in.down_B = down_from_euler(att(0), att(1));
     const Vec6 total = tau + hydro_wrench(*hydro_, in);
     nu_dot = six ? body_acceleration_6dof(*hydro_, total) : body_acceleration_planar(*hydro_, total);
     const double cp = std::cos(att(0)), sp = std::sin(att(0)), ct = std::cos(att(1)), tt = std::tan(att(1));

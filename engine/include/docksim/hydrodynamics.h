@@ -42,13 +42,26 @@ Mat6 damping(const DampingDef& d, const Vec6& nu_r);
 //        -(x_g W - x_b B) c(th) s(ph) - (y_g W - y_b B) s(th) ]
 Vec6 restoring(const Vec3& r_g, const Vec3& r_b, double W, double B, double phi, double theta);
 
+// g(eta) from the direction of world down in the body frame, d = R_WB^T e_z =
+// [-sin(theta), cos(theta) sin(phi), cos(theta) cos(phi)] (no trigonometry):
+//   g = [ -(W - B) d ;  -(W r_g - B r_b) x d ]        (the same numbers as restoring())
+Vec6 restoring_from_down(const Vec3& r_g, const Vec3& r_b, double W, double B, const Vec3& down_B);
+// d for roll phi and pitch theta.
+Vec3 down_from_euler(double phi, double theta);
+
+// The products the hydrodynamic wrench needs, without forming the matrices (same equations):
+//   C(nu) nu = [ -a x nu2 ; -a x nu1 - b x nu2 ],  [a; b] = M nu      (coriolis_from_mass)
+//   D(nu_r) nu_r = (D_l + s(u_r) D_u) nu_r + D_q (|nu_r| .* nu_r)       (damping)
+Vec6 coriolis_times(const Mat6& M, const Vec6& nu);
+Vec6 damping_times(const DampingDef& d, const Vec6& nu_r);
+
 // The hydrodynamic part of the generalised force, everything but thrust and contact:
 //   tau_hydro = -C_RB(nu) nu - C_A(nu_r) nu_r - D(nu_r) nu_r - g(eta) + M_A nu_c_dot
 struct HydroInputs {
   Vec6 nu = Vec6::Zero();         // body velocity [m/s, rad/s]
   Vec6 nu_c = Vec6::Zero();       // current in the body frame (angular part zero)
   Vec6 nu_c_dot = Vec6::Zero();   // time derivative of nu_c seen in the body frame
-  double phi = 0.0, theta = 0.0;  // roll, pitch [rad]
+  Vec3 down_B = Vec3::UnitZ();    // world down in the body frame (down_from_euler(phi, theta))
 };
 struct HydroModel {
   Mat6 M_RB = Mat6::Zero();

@@ -48,6 +48,31 @@ Vec6 restoring(const Vec3& r_g, const Vec3& r_b, double W, double B, double phi,
   return g;
 }
 
+Vec6 restoring_from_down(const Vec3& r_g, const Vec3& r_b, double W, double B, const Vec3& d) {
+  const Vec3 m = W * r_g - B * r_b;
+  Vec6 g;
+  g << -(W - B) * d, -m.cross(d);
+  return g;
+}
+
+Vec3 down_from_euler(double phi, double theta) {
+  return {-std::sin(theta), std::cos(theta) * std::sin(phi), std::cos(theta) * std::cos(phi)};
+}
+
+Vec6 coriolis_times(const Mat6& M, const Vec6& nu) {
+  const Vec6 Mnu = M * nu;
+  const Vec3 a = Mnu.head<3>(), b = Mnu.tail<3>(), nu1 = nu.head<3>(), nu2 = nu.tail<3>();
+  Vec6 out;
+  out << -a.cross(nu2), -a.cross(nu1) - b.cross(nu2);
+  return out;
+}
+
+Vec6 damping_times(const DampingDef& d, const Vec6& nu_r) {
+  const double u = nu_r(0);
+  const double s = d.forward_speed_term == ForwardSpeedTerm::kSigned ? u : std::fabs(u);
+  return d.linear * nu_r + s * (d.forward_speed * nu_r) + d.quadratic * nu_r.cwiseAbs().cwiseProduct(nu_r);
+}
+
 HydroModel make_hydro_model(const VehicleDef& v, double water_density, double gravity) {
   HydroModel h;
   h.M_RB = rigid_body_mass(v);
@@ -70,10 +95,10 @@ HydroModel make_hydro_model(const VehicleDef& v, double water_density, double gr
 
 Vec6 hydro_wrench(const HydroModel& m, const HydroInputs& in) {
   const Vec6 nu_r = in.nu - in.nu_c;
-  return -coriolis_rigid_body(m.M_RB, in.nu) * in.nu
-         - coriolis_added_mass(m.M_A, nu_r) * nu_r
-         - damping(m.damping, nu_r) * nu_r
-         - restoring(m.r_g, m.r_b, m.W, m.B, in.phi, in.theta)
+  return -coriolis_times(m.M_RB, in.nu)
+         - coriolis_times(m.M_A, nu_r)
+         - damping_times(m.damping, nu_r)
+         - restoring_from_down(m.r_g, m.r_b, m.W, m.B, in.down_B)
          + m.M_A * in.nu_c_dot;
 }
 

@@ -21,8 +21,7 @@ WorldAcceleration world_acceleration(const Model& m, const Quat& q_WB, const Vec
     in.nu_c(2) = 0.0;
     in.nu_c_dot(2) = 0.0;
   } else {
-    in.phi = std::atan2(R(2, 1), R(2, 2));
-    in.theta = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
+    in.down_B = R.row(2).transpose();  // world down in the body frame
   }
   const Vec6 tau = tau_thrust_B + hydro_wrench(m.hydro, in);
   const Vec6 nu_dot = planar ? body_acceleration_planar(m.hydro, tau) : body_acceleration_6dof(m.hydro, tau);

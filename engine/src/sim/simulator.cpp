@@ -140,8 +140,8 @@ void Simulator::step(State& s, std::span<const double> commands) {
   bool free = m.sim.free_motion && (!statics || world_->clear_of_statics(reach_box(s.body)));
   if (free && statics) saved_ = s;
   if (free) {
-    Eigen::AlignedBox3d swept = hull_box(s.body);
-    const bool ok = run_substeps(s, true, &swept);
+    Eigen::AlignedBox3d swept = statics ? hull_box(s.body) : Eigen::AlignedBox3d();
+    const bool ok = run_substeps(s, true, statics ? &swept : nullptr);
     swept.extend(swept.min() - Vec3::Constant(kClearance)).extend(swept.max() + Vec3::Constant(kClearance));
     if (statics && (!ok || !world_->clear_of_statics(swept))) {
       s = saved_;
