@@ -120,3 +120,35 @@ TEST(Contacts, EventsCarryTimePointAndNormal) {
   }
   EXPECT_TRUE(seen);
 }
+
+// Continuous collision (speculative contacts, capsule_triangle.h): a hull held in the bore by a
+// strong current across it or along it stays out of the 20 mm walls. Deepest overlap of the
+// hull's surface with the tube (radius 0.17 m) and of the nose with the back plate's face.
+TEST(Contacts, StrongCurrentsDoNotPushTheHullThroughTheWalls) {
+  struct Case {
+    double speed, bound;  // [m/s], [m]
+  };
+  for (const Case c : {Case{2.0, 0.005}, Case{5.0, 0.005}, Case{10.0, 0.015}, Case{20.0, 0.030}}) {
+    for (int along = 0; along < 2; ++along) {
+      ScenarioDef sd = test::scenario_from_yaml(
+          "current.yaml", test::scenario_yaml("  workspace: {x: [-50, 50], y: [-50, 50]}\n  actuated: [surge, lat_rear, lat_front]\n"));
+      sd.current.type = CurrentType::kConstant;
+      sd.current.velocity_W = along ? Vec3(c.speed, 0, 0) : Vec3(0, c.speed, 0);
+      DockingEnv env(std::make_shared<const ScenarioDef>(sd));
+      env.reset_to(Vec3(-1.0 - env.model().vehicle.nose_B.x(), 0, 0), 0.0);  // nose 1 m deep on the axis
+      const std::vector<double> idle = {0, 0, 0};
+      double deepest = 0;
+      for (int k = 0; k < 10; ++k) {
+        env.step(idle);
+        const BodyState& b = env.state().body;
+        const VehicleDef& v = env.model().vehicle;
+        deepest = std::max(deepest, env.nose_rel_S().x());  // past the back plate's face (x = 0)
+        for (double s = -0.5 * v.hull.length + 0.14; s <= 0.5 * v.hull.length - 0.14; s += 0.02) {
+          const Vec3 p = b.p_W + b.q_WB * (v.hull.center_B + Vec3(s, 0, 0)) - sd.station.position_W;
+          if (p.x() > -1.8 && p.x() < 0.0) deepest = std::max(deepest, std::hypot(p.y(), p.z()) + 0.14 - 0.17);
+        }
+      }
+      EXPECT_LE(deepest, c.bound) << c.speed << " m/s " << (along ? "along" : "across") << " the axis";
+    }
+  }
+}

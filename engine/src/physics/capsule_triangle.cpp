@@ -101,79 +101,126 @@ btScalar segment_triangle(const btVector3& p0, const btVector3& p1, const btVect
 
 }  // namespace
 
-CapsuleTriangleAlgorithm::CapsuleTriangleAlgorithm(btPersistentManifold* mf, const btCollisionAlgorithmConstructionInfo& ci,
-                                                   const btCollisionObjectWrapper* body0,
-                                                   const btCollisionObjectWrapper* body1, bool swapped)
-    : btActivatingCollisionAlgorithm(ci, body0, body1), manifold_(mf), swapped_(swapped) {
-  if (!manifold_) {
-    manifold_ = m_dispatcher->getNewManifold(body0->getCollisionObject(), body1->getCollisionObject());
-    own_manifold_ = true;
-  }
-}
+namespace {
 
-CapsuleTriangleAlgorithm::~CapsuleTriangleAlgorithm() {
-  if (own_manifold_ && manifold_) m_dispatcher->releaseManifold(manifold_);
-}
+// Contacts of one capsule (axis p0-p1, reach = radius + triangle margin) with the triangles the
+// mesh reports, into the result's current manifold.
+class CapsuleContacts : public btTriangleCallback {
+ public:
+  CapsuleContacts(const btVector3& p0, const btVector3& p1, btScalar radius, btScalar margin, btScalar threshold,
+                  const btTransform& X_mesh, bool swapped, btManifoldResult* result)
+      : p0_(p0), p1_(p1), margin_(margin), reach_(radius + margin), threshold_(threshold), X_(X_mesh),
+        swapped_(swapped), result_(result) {}
 
-void CapsuleTriangleAlgorithm::processCollision(const btCollisionObjectWrapper* body0,
-                                                const btCollisionObjectWrapper* body1, const btDispatcherInfo&,
-                                                btManifoldResult* result) {
-  if (!manifold_) return;
-  const btCollisionObjectWrapper* cap_wrap = swapped_ ? body1 : body0;
-  const btCollisionObjectWrapper* tri_wrap = swapped_ ? body0 : body1;
-  const auto* capsule = static_cast<const btCapsuleShape*>(cap_wrap->getCollisionShape());
-  const auto* triangle = static_cast<const btTriangleShape*>(tri_wrap->getCollisionShape());
-  result->setPersistentManifold(manifold_);
-
-  const btTransform& X_c = cap_wrap->getWorldTransform();
-  const btTransform& X_t = tri_wrap->getWorldTransform();
-  const int up = capsule->getUpAxis();
-  btVector3 half(0, 0, 0);
-  half[up] = capsule->getHalfHeight();
-  const btVector3 p0 = X_c * -half, p1 = X_c * half;
-  const btVector3 a = X_t * triangle->m_vertices1[0], b = X_t * triangle->m_vertices1[1], c = X_t * triangle->m_vertices1[2];
-  const btScalar reach = capsule->getRadius() + triangle->getMargin();
-  const btScalar threshold = manifold_->getContactBreakingThreshold() + result->m_closestPointDistanceThreshold;
-
-  // Reports a contact: normal from the triangle (B) to the capsule (A) and the point on B's
-  // surface, in the order the manifold expects.
-  auto report = [&](const btVector3& normal, const btVector3& on_triangle, btScalar depth) {
-    const btVector3 on_surface = on_triangle + normal * triangle->getMargin();
-    if (swapped_) result->addContactPoint(-normal, on_surface + normal * depth, depth);
-    else result->addContactPoint(normal, on_surface, depth);
-  };
-
-  btVector3 s, t;
-  const btScalar d2 = segment_triangle(p0, p1, a, b, c, s, t);
-  if (d2 > (reach + threshold) * (reach + threshold)) return;
-  if (d2 > SIMD_EPSILON * SIMD_EPSILON) {
-    const btScalar d = btSqrt(d2);
-    report((s - t) / d, t, d - reach);
-  } else {
-    // The axis passes through the triangle: push towards the side of the farther end.
+  void processTriangle(btVector3* tri, int, int) override {
+    const btVector3 a = X_ * tri[0], b = X_ * tri[1], c = X_ * tri[2];
+    const btScalar far = reach_ + threshold_;
+    // Early out: both ends of the axis far on the same side of the triangle's plane.
     btVector3 n = (b - a).cross(c - a);
-    n.normalize();
-    const btScalar e0 = n.dot(p0 - a), e1 = n.dot(p1 - a);
-    const btScalar tip = std::fabs(e0) < std::fabs(e1) ? e0 : e1;  // the end that went through
-    if (tip > 0) n = -n;
-    report(n, s, -(std::fabs(tip) + reach));
+    const btScalar n2 = n.length2();
+    if (n2 <= SIMD_EPSILON * SIMD_EPSILON) return;
+    n /= btSqrt(n2);
+    const btScalar e0 = n.dot(p0_ - a), e1 = n.dot(p1_ - a);
+    if ((e0 > far && e1 > far) || (e0 < -far && e1 < -far)) return;
+    btVector3 s, t;
+    const btScalar d2 = segment_triangle(p0_, p1_, a, b, c, s, t);
+    if (d2 > far * far) return;
+    if (d2 > SIMD_EPSILON * SIMD_EPSILON) {
+      const btScalar d = btSqrt(d2);
+      report((s - t) / d, t, d - reach_);
+    } else {  // the axis passes through the triangle: push towards the side of the farther end
+      const btScalar tip = std::fabs(e0) < std::fabs(e1) ? e0 : e1;
+      report(tip > 0 ? -n : n, s, -(std::fabs(tip) + reach_));
+    }
+    for (const btVector3* p : {&p0_, &p1_}) {  // the axis's ends: a line of support along a wall
+      const btVector3 q = closest_on_triangle(*p, a, b, c);
+      const btScalar e2 = (*p - q).length2();
+      if (e2 <= SIMD_EPSILON * SIMD_EPSILON || e2 > far * far || (q - t).length2() < btScalar(1e-6)) continue;
+      const btScalar e = btSqrt(e2);
+      report((*p - q) / e, q, e - reach_);
+    }
   }
-  // The axis's ends too, for a line of support along a wall.
-  for (const btVector3* p : {&p0, &p1}) {
-    const btVector3 q = closest_on_triangle(*p, a, b, c);
-    const btScalar e2 = (*p - q).length2();
-    if (e2 <= SIMD_EPSILON * SIMD_EPSILON || e2 > (reach + threshold) * (reach + threshold)) continue;
-    if ((q - t).length2() < btScalar(1e-6)) continue;  // the closest point already
-    const btScalar e = btSqrt(e2);
-    report((*p - q) / e, q, e - reach);
+
+ private:
+  // Normal from the triangle (the mesh) to the capsule and the point on the mesh's surface.
+  void report(const btVector3& normal, const btVector3& on_triangle, btScalar depth) {
+    const btVector3 on_surface = on_triangle + normal * margin_;
+    if (swapped_) result_->addContactPoint(-normal, on_surface + normal * depth, depth);
+    else result_->addContactPoint(normal, on_surface, depth);
   }
-  if (own_manifold_) result->refreshContactPoints();
+
+  btVector3 p0_, p1_;
+  btScalar margin_, reach_, threshold_;
+  const btTransform& X_;
+  bool swapped_;
+  btManifoldResult* result_;
+};
+
+}  // namespace
+
+HullMeshAlgorithm::HullMeshAlgorithm(const btCollisionAlgorithmConstructionInfo& ci, const btCollisionObjectWrapper* body0,
+                                     const btCollisionObjectWrapper* body1, bool swapped)
+    : btActivatingCollisionAlgorithm(ci, body0, body1), swapped_(swapped) {}
+
+HullMeshAlgorithm::~HullMeshAlgorithm() {
+  for (btPersistentManifold* m : manifolds_)
+    if (m) m_dispatcher->releaseManifold(m);
 }
 
-btCollisionAlgorithm* CapsuleTriangleAlgorithm::CreateFunc::CreateCollisionAlgorithm(
+void HullMeshAlgorithm::processCollision(const btCollisionObjectWrapper* body0, const btCollisionObjectWrapper* body1,
+                                         const btDispatcherInfo& info, btManifoldResult* result) {
+  const btCollisionObjectWrapper* hull_wrap = swapped_ ? body1 : body0;
+  const btCollisionObjectWrapper* mesh_wrap = swapped_ ? body0 : body1;
+  const auto* hull = static_cast<const btCompoundShape*>(hull_wrap->getCollisionShape());
+  const auto* mesh = static_cast<const btConcaveShape*>(mesh_wrap->getCollisionShape());
+  const btCollisionObject* hull_obj = hull_wrap->getCollisionObject();
+  const btRigidBody* body = btRigidBody::upcast(hull_obj);
+  const btTransform& X_hull = hull_wrap->getWorldTransform();
+  const btTransform& X_mesh = mesh_wrap->getWorldTransform();
+  const btTransform X_mesh_inv = X_mesh.inverse();
+  const btScalar h = info.m_timeStep > 0 ? info.m_timeStep : btScalar(0);
+  const btVector3 v = body ? body->getLinearVelocity() : btVector3(0, 0, 0);
+  const btVector3 w = body ? body->getAngularVelocity() : btVector3(0, 0, 0);
+  const btVector3 c_W = X_hull.getOrigin();
+  const btScalar margin = mesh->getMargin();
+  if (manifolds_.size() != static_cast<std::size_t>(hull->getNumChildShapes()))
+    manifolds_.assign(static_cast<std::size_t>(hull->getNumChildShapes()), nullptr);
+  for (int i = 0; i < hull->getNumChildShapes(); ++i) {
+    const btCollisionShape* child = hull->getChildShape(i);
+    if (child->getShapeType() != CAPSULE_SHAPE_PROXYTYPE) continue;  // docksim's hull is capsules only
+    const auto* capsule = static_cast<const btCapsuleShape*>(child);
+    const btTransform X_c = X_hull * hull->getChildTransform(i);
+    btVector3 half(0, 0, 0);
+    half[capsule->getUpAxis()] = capsule->getHalfHeight();
+    const btVector3 p0 = X_c * -half, p1 = X_c * half;
+    // How far the capsule's ends can move in the substep: the speculative part of the threshold.
+    const btScalar travel = h * btMax((v + w.cross(p0 - c_W)).length(), (v + w.cross(p1 - c_W)).length());
+    btPersistentManifold*& mf = manifolds_[static_cast<std::size_t>(i)];
+    if (!mf) mf = m_dispatcher->getNewManifold(body0->getCollisionObject(), body1->getCollisionObject());
+    const btScalar base = gContactBreakingThreshold + result->m_closestPointDistanceThreshold;
+    const btScalar threshold = base + travel;
+    mf->setContactBreakingThreshold(threshold);
+    // The query box in the mesh's frame: the capsule now and where it would be, grown.
+    const btScalar grow = capsule->getRadius() + margin + threshold;
+    btVector3 lo = X_mesh_inv * p0, hi = lo;
+    for (const btVector3& p : {p1, p0 + v * h, p1 + v * h}) {
+      const btVector3 q = X_mesh_inv * p;
+      lo.setMin(q);
+      hi.setMax(q);
+    }
+    lo -= btVector3(grow, grow, grow);
+    hi += btVector3(grow, grow, grow);
+    result->setPersistentManifold(mf);
+    CapsuleContacts contacts(p0, p1, capsule->getRadius(), margin, threshold, X_mesh, swapped_, result);
+    mesh->processAllTriangles(&contacts, lo, hi);
+    result->refreshContactPoints();
+  }
+}
+
+btCollisionAlgorithm* HullMeshAlgorithm::CreateFunc::CreateCollisionAlgorithm(
     btCollisionAlgorithmConstructionInfo& ci, const btCollisionObjectWrapper* body0, const btCollisionObjectWrapper* body1) {
-  void* mem = ci.m_dispatcher1->allocateCollisionAlgorithm(sizeof(CapsuleTriangleAlgorithm));
-  return new (mem) CapsuleTriangleAlgorithm(ci.m_manifold, ci, body0, body1, m_swapped);
+  void* mem = ci.m_dispatcher1->allocateCollisionAlgorithm(sizeof(HullMeshAlgorithm));
+  return new (mem) HullMeshAlgorithm(ci, body0, body1, m_swapped);
 }
 
 }  // namespace docksim

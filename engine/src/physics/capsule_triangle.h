@@ -1,17 +1,26 @@
-// docksim — Bullet collision algorithm for a capsule against one triangle of a mesh (private to
-// physics/), replacing Bullet's generic GJK/EPA pair for the hull's capsules against the
-// station, obstacle and seabed triangles.
+// docksim — Bullet collision algorithm for the vehicle's hull (a compound of capsules along
+// body x) against a static triangle mesh (a station cell, an obstacle, the seabed); private to
+// physics/. It replaces Bullet's compound -> convex-concave -> GJK/EPA chain for this pair.
 //
-// Exact geometry: the closest points of the capsule's axis segment and the triangle (Ericson,
-// Real-Time Collision Detection, 5.1), the contact where the capsule's surface (radius r) and
-// the triangle's (its collision margin) are closer than the manifold's contact breaking
-// threshold: normal from the closest point of the triangle towards the axis, depth = distance -
-// r - margin (negative: overlap). The axis's end points are added as contacts too when they lie
-// within that distance, so a capsule lying along a wall gets a line of support, not one point.
-// An axis that passes through the triangle gets the triangle's normal, pointing to the side of
-// the axis's end nearer the plane's other side, with depth -(that end's distance + r + margin).
-// 10-30 times cheaper than GJK for this pair, which dominates a docking step.
+// Per capsule of the hull, with its own persistent manifold (Bullet keeps 4 points a manifold):
+//   1. the query box: the capsule's bounds now and after the coming substep at its current
+//      velocity (v + w x r at its ends), grown by the contact threshold; the mesh's BVH gives
+//      the triangles in it;
+//   2. each triangle, exactly: the closest points of the capsule's axis segment and the triangle
+//      (Ericson, Real-Time Collision Detection, 5.1); a contact where the capsule's surface
+//      (radius r) and the triangle's (its collision margin) are closer than the threshold:
+//      normal from the triangle towards the axis, depth = distance - r - margin (negative:
+//      overlap); the axis's end points too when they lie that close, so a capsule lying along
+//      a wall gets a line of support. An axis through the triangle gets the triangle's normal
+//      towards the side of its end nearer the plane's other side, depth -(that end's distance
+//      + r + margin);
+//   3. speculative contacts: the threshold is Bullet's contact breaking threshold plus the
+//      distance the capsule can travel in the substep, so a fast hull meets a thin wall before
+//      it passes it (Bullet's solver lets a contact at positive distance close only that gap):
+//      continuous collision for the compound hull, which Bullet's own CCD does not sweep.
 #pragma once
+
+#include <vector>
 
 #include <btBulletDynamicsCommon.h>
 #include <BulletCollision/CollisionDispatch/btActivatingCollisionAlgorithm.h>
@@ -19,11 +28,11 @@
 
 namespace docksim {
 
-class CapsuleTriangleAlgorithm : public btActivatingCollisionAlgorithm {
+class HullMeshAlgorithm : public btActivatingCollisionAlgorithm {
  public:
-  CapsuleTriangleAlgorithm(btPersistentManifold* mf, const btCollisionAlgorithmConstructionInfo& ci,
-                           const btCollisionObjectWrapper* body0, const btCollisionObjectWrapper* body1, bool swapped);
-  ~CapsuleTriangleAlgorithm() override;
+  HullMeshAlgorithm(const btCollisionAlgorithmConstructionInfo& ci, const btCollisionObjectWrapper* body0,
+                    const btCollisionObjectWrapper* body1, bool swapped);
+  ~HullMeshAlgorithm() override;
 
   void processCollision(const btCollisionObjectWrapper* body0, const btCollisionObjectWrapper* body1,
                         const btDispatcherInfo& info, btManifoldResult* result) override;
@@ -32,7 +41,8 @@ class CapsuleTriangleAlgorithm : public btActivatingCollisionAlgorithm {
     return 1;
   }
   void getAllContactManifolds(btManifoldArray& out) override {
-    if (manifold_ && own_manifold_) out.push_back(manifold_);
+    for (btPersistentManifold* m : manifolds_)
+      if (m) out.push_back(m);
   }
 
   struct CreateFunc : public btCollisionAlgorithmCreateFunc {
@@ -42,9 +52,8 @@ class CapsuleTriangleAlgorithm : public btActivatingCollisionAlgorithm {
   };
 
  private:
-  bool own_manifold_ = false;
-  btPersistentManifold* manifold_ = nullptr;
-  bool swapped_ = false;  // body0 is the triangle
+  std::vector<btPersistentManifold*> manifolds_;  // one per capsule of the hull
+  bool swapped_ = false;                          // body0 is the mesh
 };
 
 }  // namespace docksim

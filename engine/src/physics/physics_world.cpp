@@ -23,9 +23,9 @@ Vec3 from_bt(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
 }  // namespace
 
 struct PhysicsWorld::Impl {
-  // The hull's capsules against mesh triangles: docksim's exact pair test (capsule_triangle.h),
+  // The hull against mesh triangles: docksim's exact, speculative pair test (capsule_triangle.h),
   // registered in the dispatcher below (declared first: the dispatcher keeps pointers to them).
-  CapsuleTriangleAlgorithm::CreateFunc capsule_triangle, triangle_capsule;
+  HullMeshAlgorithm::CreateFunc hull_mesh, mesh_hull;
   btDefaultCollisionConfiguration config;
   btCollisionDispatcher dispatcher{&config};
   btDbvtBroadphase broadphase;
@@ -46,13 +46,14 @@ struct PhysicsWorld::Impl {
 
   explicit Impl(const Model& m)
       : hull_shape(/*enableDynamicAabbTree=*/true) {
-    triangle_capsule.m_swapped = true;
-    dispatcher.registerCollisionCreateFunc(CAPSULE_SHAPE_PROXYTYPE, TRIANGLE_SHAPE_PROXYTYPE, &capsule_triangle);
-    dispatcher.registerCollisionCreateFunc(TRIANGLE_SHAPE_PROXYTYPE, CAPSULE_SHAPE_PROXYTYPE, &triangle_capsule);
+    mesh_hull.m_swapped = true;
+    dispatcher.registerCollisionCreateFunc(COMPOUND_SHAPE_PROXYTYPE, TRIANGLE_MESH_SHAPE_PROXYTYPE, &hull_mesh);
+    dispatcher.registerCollisionCreateFunc(TRIANGLE_MESH_SHAPE_PROXYTYPE, COMPOUND_SHAPE_PROXYTYPE, &mesh_hull);
     world.setGravity(btVector3(0, 0, 0));  // weight and buoyancy are in g(eta)
     world.setForceUpdateAllAabbs(false);   // the station never moves: do not refresh its AABBs every substep
     btContactSolverInfo& solver_info = world.getSolverInfo();
-    solver_info.m_numIterations = 30;      // wedged in a funnel the default 10 leaves cm-deep overlaps
+    solver_info.m_numIterations = 100;     // wedged in a funnel, or pressed on a wall by a strong current,
+                                           // fewer leave cm-deep overlaps (30: 22 mm at 10 m/s, 100: 14 mm)
     solver_info.m_splitImpulse = 1;
     solver_info.m_splitImpulsePenetrationThreshold = -0.002;
     solver_info.m_erp2 = 0.8;
