@@ -15,7 +15,7 @@ target_link_libraries(docksim_bench_sensing PRIVATE docksim benchmark::benchmark
 
 add_executable(docksim_bench_env env_bench.cpp)
 target_compile_definitions(docksim_bench_env PRIVATE DOCKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(docksim_bench_env PRIVATE docksim benchmark::benchmark)
+target_link_libraries(docksim_bench_env PRIVATE docksim docksim_control benchmark::benchmark)
 
 # Renderer: one 1280x720 snapshot with context creation, and per frame of a 100-frame sequence.
 add_executable(docksim_bench_render render_bench.cpp)

@@ -3,6 +3,11 @@
 // Counter "env_steps" = environment (control) steps per second, summed over environments.
 #include <benchmark/benchmark.h>
 
+#include <chrono>
+#include <fstream>
+#include <string>
+
+#include "baseline/los_pid.h"
 #include "docksim/vec_env.h"
 
 using namespace docksim;
@@ -41,8 +46,85 @@ void BM_VecEnv(benchmark::State& st, const char* name, int envs, int threads) {
       benchmark::Counter(static_cast<double>(st.iterations()) * envs, benchmark::Counter::kIsRate);
 }
 
+// Free water: the paper-2d task with the station removed (nothing to collide with), random
+// commands held 10 steps, a reset every 150 (the MuJoCo peer's protocol).
+void BM_FreeWaterStep(benchmark::State& st) {
+  ScenarioDef s = load_scenario(std::string(DOCKSIM_SOURCE_DIR) + "/scenarios/paper-2d.yaml");
+  s.station.collisions = false;
+  DockingEnv env(std::make_shared<const ScenarioDef>(std::move(s)));
+  Rng rng(1);
+  env.reset(0);
+  std::vector<double> a(env.action_space().size());
+  int k = 0;
+  for (auto _ : st) {
+    if (k % 10 == 0)
+      for (auto& x : a) x = uniform(rng, -1.0, 1.0);
+    const StepResult r = env.step(a);
+    if (++k == 150 || r.terminated || r.truncated) {
+      env.reset();
+      k = 0;
+    }
+  }
+  st.counters["env_steps"] = benchmark::Counter(static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
+}
+
+// The docking phase: steps of the baseline's episodes while its nose is within 4 m of the goal
+// (in and near the funnel, touching it), timed alone (manual time per step).
+void BM_DockingPhaseStep(benchmark::State& st, const char* name) {
+  DockingEnv env(scenario(name));
+  agents::BaselineController c(env);
+  StepResult r = env.reset(0);
+  c.reset();
+  using Clock = std::chrono::steady_clock;
+  for (auto _ : st) {
+    while (true) {
+      if (r.terminated || r.truncated) {
+        r = env.reset();
+        c.reset();
+      }
+      const std::vector<double> a = c.act(r.obs);
+      const bool near = env.nose_rel_S().norm() < 4.0;
+      const auto t0 = Clock::now();
+      r = env.step(a);
+      const double dt = std::chrono::duration<double>(Clock::now() - t0).count();
+      if (near) {
+        st.SetIterationTime(dt);
+        break;
+      }
+    }
+  }
+  st.counters["env_steps"] = benchmark::Counter(static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
+}
+
+// Memory: peak resident set of the process after making N environments (one VecEnv) and
+// stepping each 150 times; counters rss_MB and MB_per_env_beyond_first (run alone: peak RSS is
+// per process). The station mesh, the map and the model are shared between the environments.
+double peak_rss_mb() {
+  std::ifstream f("/proc/self/status");
+  for (std::string line; std::getline(f, line);)
+    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
+  return 0.0;
+}
+
+void BM_VecEnvMemory(benchmark::State& st) {
+  const int n = static_cast<int>(st.range(0));
+  const double before = peak_rss_mb();
+  for (auto _ : st) {
+    VecEnv vec(scenario("paper-2d"), n, 2);
+    vec.reset(0);
+    std::vector<std::vector<double>> a(static_cast<std::size_t>(n), std::vector<double>(vec.action_space().size(), 0.3));
+    for (int k = 0; k < 150; ++k) vec.step(a);
+    st.counters["rss_MB"] = peak_rss_mb();
+  }
+  st.counters["rss_before_MB"] = before;
+}
+
 }  // namespace
 
+BENCHMARK(BM_FreeWaterStep)->UseRealTime();
+BENCHMARK_CAPTURE(BM_DockingPhaseStep, paper2d, "paper-2d")->UseManualTime();
+BENCHMARK_CAPTURE(BM_DockingPhaseStep, pyramid3d, "pyramid-3d")->UseManualTime();
+BENCHMARK(BM_VecEnvMemory)->Arg(1)->Arg(64)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Env, paper2d_1thread, "paper-2d")->UseRealTime();
 BENCHMARK_CAPTURE(BM_Env, pyramid3d_1thread, "pyramid-3d")->UseRealTime();
 BENCHMARK_CAPTURE(BM_VecEnv, paper2d_2envs_2threads, "paper-2d", 2, 2)->UseRealTime();

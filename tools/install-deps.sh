@@ -18,7 +18,8 @@ packages=(
   libpng-dev zlib1g-dev
   libgtest-dev libgmock-dev googletest
   libbenchmark-dev
-  libmujoco-dev                        # the MuJoCo peer of bench/mujoco_peer_bench.cpp
+  libmujoco-dev libqhull-dev           # the MuJoCo peer of bench/mujoco_peer_bench.cpp (Debian's MuJoCo
+                                       # CMake config names qhull's headers)
   python3-numpy python3-matplotlib
 )
 

@@ -64,22 +64,24 @@ void closest_segments(const btVector3& p1, const btVector3& q1, const btVector3&
   t = p2 + d2 * v;
 }
 
-// Closest points of segment [p0, p1] and triangle abc; returns the squared distance (0 when the
-// segment crosses the triangle, with s = t the crossing point).
+// Closest points of segment [p0, p1] and triangle abc; returns the squared distance (0 when
+// the segment crosses the triangle, with s = t the crossing point). e0, e1: the ends' signed
+// distances to the triangle's plane. q0, q1: the triangle's points closest to the ends.
 btScalar segment_triangle(const btVector3& p0, const btVector3& p1, const btVector3& a, const btVector3& b,
-                          const btVector3& c, btVector3& s, btVector3& t) {
-  const btVector3 n = (b - a).cross(c - a);
-  const btScalar d0 = n.dot(p0 - a), d1 = n.dot(p1 - a);
-  if ((d0 <= 0 && d1 >= 0) || (d0 >= 0 && d1 <= 0)) {
-    if (d0 != d1) {
-      const btVector3 x = p0 + (p1 - p0) * (d0 / (d0 - d1));
-      if ((closest_on_triangle(x, a, b, c) - x).length2() <= SIMD_EPSILON * SIMD_EPSILON) {
-        s = t = x;
-        return 0;
-      }
+                          const btVector3& c, btScalar e0, btScalar e1, btVector3& s, btVector3& t, btVector3& q0,
+                          btVector3& q1) {
+  q0 = closest_on_triangle(p0, a, b, c);
+  q1 = closest_on_triangle(p1, a, b, c);
+  if (((e0 <= 0 && e1 >= 0) || (e0 >= 0 && e1 <= 0)) && e0 != e1) {
+    const btVector3 x = p0 + (p1 - p0) * (e0 / (e0 - e1));
+    if ((closest_on_triangle(x, a, b, c) - x).length2() <= SIMD_EPSILON * SIMD_EPSILON) {
+      s = t = x;
+      return 0;
     }
   }
-  btScalar best = BT_LARGE_FLOAT;
+  btScalar best = (p0 - q0).length2();
+  s = p0;
+  t = q0;
   auto consider = [&](const btVector3& ps, const btVector3& pt) {
     const btScalar d = (ps - pt).length2();
     if (d < best) {
@@ -88,8 +90,7 @@ btScalar segment_triangle(const btVector3& p0, const btVector3& p1, const btVect
       t = pt;
     }
   };
-  consider(p0, closest_on_triangle(p0, a, b, c));
-  consider(p1, closest_on_triangle(p1, a, b, c));
+  consider(p1, q1);
   const btVector3* v[3] = {&a, &b, &c};
   for (int i = 0; i < 3; ++i) {
     btVector3 ps, pt;
@@ -104,59 +105,130 @@ btScalar segment_triangle(const btVector3& p0, const btVector3& p1, const btVect
 namespace {
 
 // Contacts of one capsule (axis p0-p1, reach = radius + triangle margin) with the triangles the
-// mesh reports, into the result's current manifold.
+// mesh reports, into the result's current manifold. planes: the mesh's triangle planes (unit
+// normal, offset) in its own frame by triangle index, when the mesh carries them.
 class CapsuleContacts : public btTriangleCallback {
  public:
   CapsuleContacts(const btVector3& p0, const btVector3& p1, btScalar radius, btScalar margin, btScalar threshold,
-                  const btTransform& X_mesh, bool swapped, btManifoldResult* result)
+                  const btTransform& X_mesh, const std::vector<btVector4>* planes, bool swapped,
+                  btManifoldResult* result)
       : p0_(p0), p1_(p1), margin_(margin), reach_(radius + margin), threshold_(threshold), X_(X_mesh),
-        swapped_(swapped), result_(result) {}
+        p0_local_(X_mesh.invXform(p0)), p1_local_(X_mesh.invXform(p1)), planes_(planes), swapped_(swapped),
+        result_(result) {}
 
-  void processTriangle(btVector3* tri, int, int) override {
-    const btVector3 a = X_ * tri[0], b = X_ * tri[1], c = X_ * tri[2];
+  void processTriangle(btVector3* tri, int, int index) override {
     const btScalar far = reach_ + threshold_;
-    // Early out: both ends of the axis far on the same side of the triangle's plane.
-    btVector3 n = (b - a).cross(c - a);
-    const btScalar n2 = n.length2();
-    if (n2 <= SIMD_EPSILON * SIMD_EPSILON) return;
-    n /= btSqrt(n2);
-    const btScalar e0 = n.dot(p0_ - a), e1 = n.dot(p1_ - a);
+    // Early out, in the mesh's frame: both ends of the axis far on the same side of the plane.
+    btVector3 n_local;
+    btScalar offset;
+    if (planes_) {
+      const btVector4& pl = (*planes_)[static_cast<std::size_t>(index)];
+      n_local.setValue(pl.x(), pl.y(), pl.z());
+      offset = pl.w();
+    } else {
+      n_local = (tri[1] - tri[0]).cross(tri[2] - tri[0]);
+      const btScalar n2 = n_local.length2();
+      if (n2 <= SIMD_EPSILON * SIMD_EPSILON) return;
+      n_local /= btSqrt(n2);
+      offset = -n_local.dot(tri[0]);
+    }
+    const btScalar e0 = n_local.dot(p0_local_) + offset, e1 = n_local.dot(p1_local_) + offset;
     if ((e0 > far && e1 > far) || (e0 < -far && e1 < -far)) return;
-    btVector3 s, t;
-    const btScalar d2 = segment_triangle(p0_, p1_, a, b, c, s, t);
+    const btVector3 a = X_ * tri[0], b = X_ * tri[1], c = X_ * tri[2];
+    const btVector3 n = X_.getBasis() * n_local;
+    btVector3 s, t, q0, q1;
+    const btScalar d2 = segment_triangle(p0_, p1_, a, b, c, e0, e1, s, t, q0, q1);
     if (d2 > far * far) return;
     if (d2 > SIMD_EPSILON * SIMD_EPSILON) {
       const btScalar d = btSqrt(d2);
-      report((s - t) / d, t, d - reach_);
+      report((s - t) / d, t, d - reach_, s);
     } else {  // the axis passes through the triangle: push towards the side of the farther end
       const btScalar tip = std::fabs(e0) < std::fabs(e1) ? e0 : e1;
-      report(tip > 0 ? -n : n, s, -(std::fabs(tip) + reach_));
+      report(tip > 0 ? -n : n, s, -(std::fabs(tip) + reach_), s);
     }
-    for (const btVector3* p : {&p0_, &p1_}) {  // the axis's ends: a line of support along a wall
-      const btVector3 q = closest_on_triangle(*p, a, b, c);
-      const btScalar e2 = (*p - q).length2();
+    const btVector3* ends[2] = {&p0_, &p1_};
+    const btVector3* nearest[2] = {&q0, &q1};
+    for (int k = 0; k < 2; ++k) {  // the axis's ends: a line of support along a wall
+      const btVector3& p = *ends[k];
+      const btVector3& q = *nearest[k];
+      const btScalar e2 = (p - q).length2();
       if (e2 <= SIMD_EPSILON * SIMD_EPSILON || e2 > far * far || (q - t).length2() < btScalar(1e-6)) continue;
       const btScalar e = btSqrt(e2);
-      report((*p - q) / e, q, e - reach_);
+      report((p - q) / e, q, e - reach_, p);
+    }
+  }
+
+ // The contacts to keep, into the manifold: the deepest; the deepest near each end of the axis
+  // (a line of support); the deepest on another side (a wedge). At most 4, as Bullet's manifold.
+  void finish() {
+    if (found_.empty()) return;
+    int picked[4] = {-1, -1, -1, -1};
+    auto deepest = [&](auto pred) {
+      int best = -1;
+      for (int i = 0; i < static_cast<int>(found_.size()); ++i)
+        if (pred(found_[static_cast<std::size_t>(i)]) && (best < 0 || found_[static_cast<std::size_t>(i)].depth < found_[static_cast<std::size_t>(best)].depth))
+          best = i;
+      return best;
+    };
+    picked[0] = deepest([](const Found&) { return true; });
+    const btVector3 n0 = found_[static_cast<std::size_t>(picked[0])].normal;
+    picked[1] = deepest([](const Found& f) { return f.u < btScalar(0.34); });
+    picked[2] = deepest([](const Found& f) { return f.u > btScalar(0.66); });
+    picked[3] = deepest([&](const Found& f) { return f.normal.dot(n0) < btScalar(0.7); });
+    for (int k = 0; k < 4; ++k) {
+      if (picked[k] < 0) continue;
+      bool again = false;
+      for (int j = 0; j < k; ++j)
+        again = again || (picked[j] >= 0 && (found_[static_cast<std::size_t>(picked[j])].on_surface -
+                                             found_[static_cast<std::size_t>(picked[k])].on_surface).length2() < btScalar(1e-4));
+      if (again) continue;
+      const Found& f = found_[static_cast<std::size_t>(picked[k])];
+      if (swapped_) result_->addContactPoint(-f.normal, f.on_surface + f.normal * f.depth, f.depth);
+      else result_->addContactPoint(f.normal, f.on_surface, f.depth);
     }
   }
 
  private:
-  // Normal from the triangle (the mesh) to the capsule and the point on the mesh's surface.
-  void report(const btVector3& normal, const btVector3& on_triangle, btScalar depth) {
-    const btVector3 on_surface = on_triangle + normal * margin_;
-    if (swapped_) result_->addContactPoint(-normal, on_surface + normal * depth, depth);
-    else result_->addContactPoint(normal, on_surface, depth);
+  struct Found {
+    btVector3 normal, on_surface;  // from the mesh to the capsule; on the mesh's surface
+    btScalar depth, u;             // [m] (negative: overlap); where on the axis, 0..1
+  };
+  // Normal from the triangle (the mesh) to the capsule, the closest point of the triangle and
+  // the point of the axis it is closest to.
+  void report(const btVector3& normal, const btVector3& on_triangle, btScalar depth, const btVector3& on_axis) {
+    const btVector3 axis = p1_ - p0_;
+    const btScalar len2 = axis.length2();
+    const btScalar u = len2 > 0 ? (on_axis - p0_).dot(axis) / len2 : btScalar(0.5);
+    found_.push_back({normal, on_triangle + normal * margin_, depth, u});
   }
 
+  std::vector<Found> found_;
   btVector3 p0_, p1_;
   btScalar margin_, reach_, threshold_;
   const btTransform& X_;
+  btVector3 p0_local_, p1_local_;
+  const std::vector<btVector4>* planes_;
   bool swapped_;
   btManifoldResult* result_;
 };
 
 }  // namespace
+
+std::vector<btVector4> triangle_planes(const btStridingMeshInterface& mesh) {
+  struct Collect : public btInternalTriangleIndexCallback {
+    std::vector<btVector4> planes;
+    void internalProcessTriangleIndex(btVector3* t, int, int index) override {
+      btVector3 n = (t[1] - t[0]).cross(t[2] - t[0]);
+      const btScalar len = n.length();
+      n = len > 0 ? n / len : btVector3(0, 0, 0);
+      if (planes.size() <= static_cast<std::size_t>(index)) planes.resize(static_cast<std::size_t>(index) + 1);
+      planes[static_cast<std::size_t>(index)] = btVector4(n.x(), n.y(), n.z(), -n.dot(t[0]));
+    }
+  } collect;
+  const btVector3 big(BT_LARGE_FLOAT, BT_LARGE_FLOAT, BT_LARGE_FLOAT);
+  mesh.InternalProcessAllTriangles(&collect, -big, big);
+  return collect.planes;
+}
 
 HullMeshAlgorithm::HullMeshAlgorithm(const btCollisionAlgorithmConstructionInfo& ci, const btCollisionObjectWrapper* body0,
                                      const btCollisionObjectWrapper* body1, bool swapped)
@@ -211,8 +283,10 @@ void HullMeshAlgorithm::processCollision(const btCollisionObjectWrapper* body0, 
     lo -= btVector3(grow, grow, grow);
     hi += btVector3(grow, grow, grow);
     result->setPersistentManifold(mf);
-    CapsuleContacts contacts(p0, p1, capsule->getRadius(), margin, threshold, X_mesh, swapped_, result);
+    CapsuleContacts contacts(p0, p1, capsule->getRadius(), margin, threshold, X_mesh,
+                             static_cast<const std::vector<btVector4>*>(mesh->getUserPointer()), swapped_, result);
     mesh->processAllTriangles(&contacts, lo, hi);
+    contacts.finish();
     result->refreshContactPoints();
   }
 }

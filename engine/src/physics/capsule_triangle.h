@@ -6,14 +6,17 @@
 //   1. the query box: the capsule's bounds now and after the coming substep at its current
 //      velocity (v + w x r at its ends), grown by the contact threshold; the mesh's BVH gives
 //      the triangles in it;
-//   2. each triangle, exactly: the closest points of the capsule's axis segment and the triangle
+//   2. each triangle: first its plane (precomputed per mesh, triangle_planes() below, found
+//      through the shape's user pointer): both ends of the axis farther than the reach on one
+//      side and it is skipped; then, exactly: the closest points of the capsule's axis segment and the triangle
 //      (Ericson, Real-Time Collision Detection, 5.1); a contact where the capsule's surface
 //      (radius r) and the triangle's (its collision margin) are closer than the threshold:
 //      normal from the triangle towards the axis, depth = distance - r - margin (negative:
-//      overlap); the axis's end points too when they lie that close, so a capsule lying along
-//      a wall gets a line of support. An axis through the triangle gets the triangle's normal
-//      towards the side of its end nearer the plane's other side, depth -(that end's distance
-//      + r + margin);
+//      overlap); the axis's end points too when they lie that close. An axis through the
+//      triangle gets the triangle's normal towards the side of its end nearer the plane's other
+//      side, depth -(that end's distance + r + margin). Of all these, the capsule's manifold
+//      gets the deepest, the deepest near each end of the axis (a capsule lying along a wall
+//      is held along its length) and the deepest on another side (wedged): at most 4;
 //   3. speculative contacts: the threshold is Bullet's contact breaking threshold plus the
 //      distance the capsule can travel in the substep, so a fast hull meets a thin wall before
 //      it passes it (Bullet's solver lets a contact at positive distance close only that gap):
@@ -27,6 +30,10 @@
 #include <BulletCollision/CollisionDispatch/btCollisionCreateFunc.h>
 
 namespace docksim {
+
+// The planes (unit normal, offset: n . p + offset = 0) of a mesh's triangles by index, in the
+// mesh's frame; a btConcaveShape's user pointer may point at them.
+std::vector<btVector4> triangle_planes(const btStridingMeshInterface& mesh);
 
 class HullMeshAlgorithm : public btActivatingCollisionAlgorithm {
  public:

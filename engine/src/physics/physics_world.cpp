@@ -40,8 +40,9 @@ struct PhysicsWorld::Impl {
   // Static collision geometry (the station), one triangle-mesh body per Model::static_meshes.
   std::vector<std::unique_ptr<btTriangleMesh>> tri_meshes;
   std::vector<std::unique_ptr<btBvhTriangleMeshShape>> tri_shapes;
+  std::vector<std::unique_ptr<std::vector<btVector4>>> tri_planes;  // per shape, by triangle index
   std::vector<std::unique_ptr<btRigidBody>> statics;
-  std::vector<Eigen::AlignedBox3d> static_boxes;  // their bounds, margins included [m]
+  std::vector<Eigen::AlignedBox3d> static_boxes;  // bounds of their cells, margins included [m]
   SubstepHandler* handler = nullptr;
 
   explicit Impl(const Model& m)
@@ -95,44 +96,42 @@ struct PhysicsWorld::Impl {
     world.removeRigidBody(body.get());
   }
 
-  // Bullet keeps at most 4 contact points per pair of bodies. A vehicle inside a tube touches
-  // the wall along its whole length, so one body for the whole station would let most of the
-  // hull sink into the wall: the mesh is split into cells of kCell metres, one static body each.
+  // One static body per mesh. The hull's contacts with it are made per capsule of the hull, each
+  // with its own manifold of up to 4 points (capsule_triangle.h), so the hull lying in a tube is
+  // held along its whole length. For the free-water test the mesh's triangles are also binned
+  // into cells of kCell metres, whose bounds follow the mesh more closely than its own.
   static constexpr double kCell = 0.3;  // [m]
 
   void add_static_mesh(const TriangleMesh& mesh, int index) {
-    std::map<std::array<long, 3>, std::vector<std::size_t>> cells;
-    for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
-      const auto& t = mesh.triangles[i];
-      const Vec3 c = (mesh.vertices[static_cast<std::size_t>(t.x())] + mesh.vertices[static_cast<std::size_t>(t.y())] +
-                      mesh.vertices[static_cast<std::size_t>(t.z())]) / 3.0;
-      cells[{std::lround(std::floor(c.x() / kCell)), std::lround(std::floor(c.y() / kCell)),
-             std::lround(std::floor(c.z() / kCell))}].push_back(i);
+    auto tm = std::make_unique<btTriangleMesh>(/*use32bitIndices=*/true, /*use4componentVertices=*/false);
+    std::map<std::array<long, 3>, Eigen::AlignedBox3d> cells;
+    for (const auto& t : mesh.triangles) {
+      const Vec3& a = mesh.vertices[static_cast<std::size_t>(t.x())];
+      const Vec3& b = mesh.vertices[static_cast<std::size_t>(t.y())];
+      const Vec3& c = mesh.vertices[static_cast<std::size_t>(t.z())];
+      tm->addTriangle(to_bt(a), to_bt(b), to_bt(c), /*removeDuplicateVertices=*/false);
+      const Vec3 g = (a + b + c) / 3.0;
+      Eigen::AlignedBox3d& cell = cells[{std::lround(std::floor(g.x() / kCell)), std::lround(std::floor(g.y() / kCell)),
+                                         std::lround(std::floor(g.z() / kCell))}];
+      cell.extend(a).extend(b).extend(c);
     }
-    for (const auto& [key, tris] : cells) {
-      auto tm = std::make_unique<btTriangleMesh>(/*use32bitIndices=*/true, /*use4componentVertices=*/false);
-      for (std::size_t i : tris) {
-        const auto& t = mesh.triangles[i];
-        tm->addTriangle(to_bt(mesh.vertices[static_cast<std::size_t>(t.x())]),
-                        to_bt(mesh.vertices[static_cast<std::size_t>(t.y())]),
-                        to_bt(mesh.vertices[static_cast<std::size_t>(t.z())]), /*removeDuplicateVertices=*/false);
-      }
-      auto shape = std::make_unique<btBvhTriangleMeshShape>(tm.get(), /*useQuantizedAabbCompression=*/true);
-      shape->setMargin(0.002);
-      btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, shape.get(), btVector3(0, 0, 0));
-      info.m_friction = 0.2;
-      info.m_restitution = 0.0;
-      auto rb = std::make_unique<btRigidBody>(info);
-      rb->setUserIndex(index);  // which Model::static_meshes entry a contact is with
-      world.addRigidBody(rb.get());
-      btVector3 lo, hi;
-      rb->getCollisionShape()->getAabb(rb->getWorldTransform(), lo, hi);
-      static_boxes.emplace_back(from_bt(lo), from_bt(hi));
-      tri_meshes.push_back(std::move(tm));
-      tri_shapes.push_back(std::move(shape));
-      statics.push_back(std::move(rb));
-    }
+    auto shape = std::make_unique<btBvhTriangleMeshShape>(tm.get(), /*useQuantizedAabbCompression=*/true);
+    shape->setMargin(kMeshMargin);
+    tri_planes.push_back(std::make_unique<std::vector<btVector4>>(triangle_planes(*tm)));
+    shape->setUserPointer(tri_planes.back().get());  // HullMeshAlgorithm's early out
+    btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, shape.get(), btVector3(0, 0, 0));
+    info.m_friction = 0.2;
+    info.m_restitution = 0.0;
+    auto rb = std::make_unique<btRigidBody>(info);
+    rb->setUserIndex(index);  // which Model::static_meshes entry a contact is with
+    world.addRigidBody(rb.get());
+    for (const auto& [key, box] : cells)
+      static_boxes.emplace_back(box.min() - Vec3::Constant(kMeshMargin), box.max() + Vec3::Constant(kMeshMargin));
+    tri_meshes.push_back(std::move(tm));
+    tri_shapes.push_back(std::move(shape));
+    statics.push_back(std::move(rb));
   }
+  static constexpr double kMeshMargin = 0.002;  // [m] Bullet's collision margin of the meshes
 
   static void pre_tick(btDynamicsWorld* w, btScalar) {
     auto* self = static_cast<Impl*>(w->getWorldUserInfo());
