@@ -1,18 +1,16 @@
 #!/usr/bin/env python3
 """Markdown tables of docs/results.md from the files `docksim train` and `docksim eval` leave.
 
-    tools/results_tables.py [RUNS_DIR]        (default runs/)
+    tools/results_tables.py [RESULTS_DIR]        (default results/)
 
 Reads, for each row below, GROUP/seed_*/train_log.csv (training episodes, wall clock),
-GROUP/eval.json (`docksim eval GROUP`, the paper protocol: 2 runs x 5 episodes) and
-GROUP/eval_full.json (`docksim eval GROUP --protocol full --episodes 100`, with the
-interquartile mean and its bootstrap interval over seeds). The baseline row reads
-runs/paper-2d/baseline/eval{,_full}.json (`docksim eval baseline --scenario ... --out ...`).
-The second table splits the 100 episodes of the full protocol by where they start, in front of
-the station's opening (nose x < 0) or behind it, from the first rows of the trajectories of
-runs/paper-2d/baseline_100 (`docksim run scenarios/paper-2d.yaml --controller baseline
---episodes 100 --out runs/paper-2d/baseline_100`: the same 100 starts, since an episode's start
-depends only on the seed sequence). Standard library only; a missing group is reported and skipped.
+GROUP/eval.json (`docksim eval GROUP`: the paper protocol, 2 runs x 5 episodes) and
+GROUP/eval_full.json (`docksim eval GROUP --protocol full --episodes 100`, the same 100 starts
+for every policy, with the interquartile mean and its bootstrap interval over seeds); with
+--policy best the same as eval_best.json / eval_full_best.json. Success is the scenario's test:
+the nose in the station's bore. The second table splits the 100 episodes by where they start
+(nose x < 0: in front of the station's opening, else behind it), from each record's
+start_nose_m. Standard library only; a missing group is reported and skipped.
 """
 import csv
 import json
@@ -20,14 +18,17 @@ import math
 import os
 import sys
 
-ROWS = [  # label, group directory under RUNS_DIR
-    ("PPO", "paper-2d/ppo"),
-    ("SAC", "paper-2d/sac"),
-    ("TD3", "paper-2d/td3"),
-    ("SAC, R_anderlini", "paper-2d-anderlini/sac"),
-    ("TD3, 2e5 steps (continued)", "paper-2d/td3_2e5"),
-    ("TD3, reward × 1e-3", "paper-2d/td3_reward_scale_1e-3"),
-    ("baseline (LOS + PID)", "paper-2d/baseline"),
+EXPERIMENT = [  # label, group directory under RESULTS_DIR, policy (last or best)
+    ("PPO", "paper-experiment/paper-2d/ppo", "last"),
+    ("SAC", "paper-experiment/paper-2d/sac", "last"),
+    ("TD3", "paper-experiment/paper-2d/td3", "last"),
+    ("SAC, R_anderlini", "paper-experiment/paper-2d-anderlini/sac", "last"),
+    ("PPO, best periodic evaluation", "paper-experiment/paper-2d/ppo", "best"),
+    ("SAC, best periodic evaluation", "paper-experiment/paper-2d/sac", "best"),
+    ("TD3, best periodic evaluation", "paper-experiment/paper-2d/td3", "best"),
+    ("TD3, 2e5 steps (continued)", "paper-experiment/paper-2d/td3_2e5", "last"),
+    ("TD3, 2e5 steps, best periodic evaluation", "paper-experiment/paper-2d/td3_2e5", "best"),
+    ("baseline (LOS + PID)", "paper-experiment/paper-2d/baseline", "last"),
 ]
 
 
@@ -71,71 +72,58 @@ def agg_cell(ev, key, scale=1.0, unit=""):
     return f"{num(scale * c['iqm'])}{unit} [{num(scale * c['ci_low'])}, {num(scale * c['ci_high'])}]"
 
 
+def group_evals(root, rel, which):
+    group = os.path.join(root, rel)
+    suffix = "_best" if which == "best" else ""
+    paper, full = load(os.path.join(group, f"eval{suffix}.json")), load(os.path.join(group, f"eval_full{suffix}.json"))
+    if paper is None and full is None and len(seeds(group)) == 1:  # one run: eval writes into it
+        one = os.path.join(group, seeds(group)[0])
+        paper, full = load(os.path.join(one, f"eval{suffix}.json")), load(os.path.join(one, f"eval_full{suffix}.json"))
+    return group, paper, full
+
+
 def main():
-    root = sys.argv[1] if len(sys.argv) > 1 else "runs"
-    print("### Per group (docksim)\n")
+    root = sys.argv[1] if len(sys.argv) > 1 else "results"
     print("| agent | seeds | training episodes | wall clock per run [s] | paper protocol: docked per seed (of 10) "
-          "| steps to goal per seed | return per seed (mean ± std) | 100 episodes: docked per seed "
-          "| IQM success [95% CI] | IQM steps to goal [95% CI] | IQM return [95% CI] |")
+          "| steps to goal per seed | 100 episodes: docked per seed | IQM success [95% CI] "
+          "| IQM steps to goal [95% CI] | IQM return [95% CI] | contacts per episode, outside / inside (mean over seeds) |")
     print("|---|---|---|---|---|---|---|---|---|---|---|")
-    for label, rel in ROWS:
-        group = os.path.join(root, rel)
-        paper, full = load(os.path.join(group, "eval.json")), load(os.path.join(group, "eval_full.json"))
-        if paper is None and full is None and len(seeds(group)) == 1:  # one run: eval writes into it
-            one = os.path.join(group, seeds(group)[0])
-            paper, full = load(os.path.join(one, "eval.json")), load(os.path.join(one, "eval_full.json"))
+    for label, rel, which in EXPERIMENT:
+        group, paper, full = group_evals(root, rel, which)
         if paper is None or full is None:
-            print(f"<!-- {label}: {group}/eval.json or eval_full.json missing -->")
+            print(f"<!-- {label}: {group}/eval*.json missing -->")
             continue
         ss = seeds(group)
         tr = [training(group, s) for s in ss]
         eps = ", ".join(str(e) for e, _ in tr if e is not None) or "–"
         wall = ", ".join(f"{w:.0f}" for _, w in tr if w is not None) or "–"
         steps = ", ".join(num(r["mean_steps_to_goal"]) for r in paper["runs"])
-        rets = ", ".join(f"{num(r['mean_return'], 0)} ± {num(r['std_return'], 0)}" for r in paper["runs"])
         if "aggregate" in full:
             iqm = (agg_cell(full, "success_rate", 100, "%"), agg_cell(full, "mean_steps_to_goal"),
                    agg_cell(full, "mean_return"))
         else:  # one run: its own figures
             r = full["runs"][0]
             iqm = (f"{num(100 * r['success_rate'])}%", num(r["mean_steps_to_goal"]), num(r["mean_return"]))
-        print(f"| {label} | {len(ss) or len(full['runs'])} | {eps} | {wall} | {per_seed_cells(paper)} | {steps} | {rets} "
-              f"| {per_seed_cells(full)} | {iqm[0]} | {iqm[1]} | {iqm[2]} |")
+        runs = full["runs"]
+        outside = sum(r["mean_contacts_outside"] for r in runs) / len(runs)
+        inside = sum(r["mean_contacts_mouth"] + r["mean_contacts_cone"] + r["mean_contacts_bore"] for r in runs) / len(runs)
+        print(f"| {label} | {len(ss) or len(runs)} | {eps} | {wall} | {per_seed_cells(paper)} | {steps} "
+              f"| {per_seed_cells(full)} | {iqm[0]} | {iqm[1]} | {iqm[2]} | {outside:.2f} / {inside:.2f} |")
     side_table(root)
 
 
-def start_sides(root):
-    """Per episode of the full protocol: True if it starts behind the station (nose x > 0)."""
-    d = os.path.join(root, "paper-2d/baseline_100/episodes")
-    if not os.path.isdir(d):
-        return None
-    sides = []
-    for name in sorted(os.listdir(d)):
-        with open(os.path.join(d, name)) as f:
-            sides.append(float(next(csv.DictReader(f))["nose_x"]) > 0)
-    return sides
-
-
 def side_table(root):
-    sides = start_sides(root)
-    if sides is None:
-        print("<!-- runs/paper-2d/baseline_100 missing: no split by start side -->")
-        return
-    print(f"\n### Docked by start side ({len(sides)} episodes: {len(sides) - sum(sides)} in front of the opening, "
-          f"{sum(sides)} behind the station)\n")
+    print("\n### Docked by start side (the 100 episodes: nose in front of the opening, x < 0, or behind the station)\n")
     print("| agent | seed | docked from in front | docked from behind | steps to goal, in front | steps to goal, behind |")
     print("|---|---|---|---|---|---|")
-    for label, rel in ROWS:
-        full = load(os.path.join(root, rel, "eval_full.json"))
+    for label, rel, which in EXPERIMENT:
+        _, _, full = group_evals(root, rel, which)
         if full is None:
             continue
         for r in full["runs"]:
-            recs = r["records"]
-            if len(recs) != len(sides):
-                continue
             cells = []
             for behind in (False, True):
-                eps = [e for e, b in zip(recs, sides) if b == behind]
+                eps = [e for e in r["records"] if (e["start_nose_m"][0] > 0) == behind]
                 docked = [e for e in eps if e["success"]]
                 cells.append((f"{len(docked)}/{len(eps)}",
                               num(sum(e["steps"] for e in docked) / len(docked)) if docked else "–"))
