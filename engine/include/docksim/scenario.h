@@ -58,6 +58,18 @@ struct ScenarioDef {
 // it). Throws LoadError "file:line:col: key.path: problem (got X, expected Y)".
 ScenarioDef load_scenario(const std::string& path);
 
+// One change to a scenario file made before it is read and checked: a dotted key path
+// ("time.max_steps", "task.spawn.type"; an integer picks a list element: "sensors.0.max_range")
+// and the new value as YAML text ("200", "[0.3, 0, 0]", "fixed"). Missing maps on the path are
+// created. Every override is applied in order, then the file is checked as load_scenario does,
+// so a bad value gets the usual LoadError, at the line of the key it replaced and naming the
+// override (engine/src/scenario/scenario_overrides.cpp).
+struct ScenarioOverride {
+  std::string key;
+  std::string value;
+};
+ScenarioDef load_scenario(const std::string& path, const std::vector<ScenarioOverride>& overrides);
+
 // True if the YAML file at path looks like a scenario (has a `vehicle` key) rather than a
 // vehicle file. Throws LoadError if it cannot be read.
 bool is_scenario_file(const std::string& path);

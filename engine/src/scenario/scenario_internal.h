@@ -8,6 +8,9 @@
 
 namespace docksim {
 
+// load_scenario() on a parsed file: root is the file's top-level map (scenario_yaml.cpp).
+ScenarioDef read_scenario(const YamlNode& root, const std::string& path);
+
 // An angle given as `key` [rad] or `key_deg` [deg] (not both); fallback if neither.
 double read_angle(const YamlNode& parent, const std::string& key, double fallback);
 

@@ -331,8 +331,9 @@ MeshDef read_mesh_def(const YamlNode& n, const fs::path& dir) {
 
 bool is_scenario_file(const std::string& path) { return YamlNode::load_file(path).has("vehicle"); }
 
-ScenarioDef load_scenario(const std::string& path) {
-  YamlNode root = YamlNode::load_file(path);
+ScenarioDef load_scenario(const std::string& path) { return read_scenario(YamlNode::load_file(path), path); }
+
+ScenarioDef read_scenario(const YamlNode& root, const std::string& path) {
   root.check_keys({"name", "description", "mode", "seed", "time", "water", "current", "vehicle", "station", "task",
                    "outputs", "map", "sensors"});
   const fs::path file = fs::absolute(path).lexically_normal();
