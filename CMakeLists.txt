@@ -4,6 +4,18 @@ project(docksim VERSION 0.1.0 LANGUAGES CXX)
 option(DOCKSIM_NATIVE "Compile with -march=native (fastest; results may differ in the last bits across CPUs)" ON)
 option(DOCKSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(DOCKSIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
+# The Python package (python/): on by default when pybind11 (Debian's pybind11-dev) is found.
+# Debian's /usr/bin/python3, not whatever python3 comes first on PATH, unless one is given.
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+set(PYBIND11_FINDPYTHON ON)
+find_package(pybind11 CONFIG QUIET)
+set(docksim_python_default ${pybind11_FOUND})
+if(CMAKE_CXX_FLAGS MATCHES "fsanitize")
+  set(docksim_python_default OFF)  # a sanitized extension does not load into a plain python3
+endif()
+option(DOCKSIM_PYTHON "Build the Python package docksim (python/; needs pybind11)" ${docksim_python_default})
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -36,6 +48,9 @@ endif()
 add_subdirectory(engine)
 add_subdirectory(agents)
 add_subdirectory(tools)
+if(DOCKSIM_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(DOCKSIM_BUILD_TESTS)
   enable_testing()

@@ -21,6 +21,8 @@ packages=(
   libmujoco-dev libqhull-dev           # the MuJoCo peer of bench/mujoco_peer_bench.cpp (Debian's MuJoCo
                                        # CMake config names qhull's headers)
   python3-numpy python3-matplotlib
+  pybind11-dev python3-dev python3-pytest # the Python package (python/) and its tests (tests/python)
+  python3-setuptools python3-wheel python3-venv python3-pip  # `pip install .` offline (README, "Python")
 )
 
 missing=()
