@@ -14,7 +14,8 @@ SAME_STEP: the new episode's observation, the last one in ``infos["final_obs"]``
 
 Infos are Gymnasium vector infos: a dict of arrays of length N, each key with a boolean mask
 ``"_key"`` (nested dicts likewise); ``arrival_speed`` and ``contact.first_speed`` are masked off
-(0) where not defined. Environments are stepped in C++ (environment i on thread i mod threads),
+(0) where not defined. A mask that is all True is one read-only array shared by the keys of a
+call (fewer numpy allocations per step). Environments are stepped in C++ (environment i on thread i mod threads),
 so results are bit-identical to stepping N DockingEnvs one after another, for any thread count.
 With ``copy=False`` every call returns the same observation array, overwritten by the next call
 (Gymnasium's ``copy=False``); the default gives a new array each time.

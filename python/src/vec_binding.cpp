@@ -9,6 +9,8 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
@@ -21,31 +23,63 @@ namespace docksim::python {
 
 namespace {
 
-// numpy.empty(n, dtype=object): n Nones.
-py::object object_array(py::ssize_t n) { return py::module_::import("numpy").attr("empty")(n, "object"); }
+// The Python strings of the info keys ("key", "_key"), the reasons and numpy.empty, made once
+// per vector env: making them again at every step would cost more than the step's numbers.
+class Names {
+ public:
+  Names() : empty_(py::module_::import("numpy").attr("empty")) {}
+  const std::pair<py::str, py::str>& key(const char* k) {
+    auto it = keys_.find(k);
+    if (it == keys_.end()) it = keys_.emplace(k, std::make_pair(py::str(k), py::str(std::string("_") + k))).first;
+    return it->second;
+  }
+  const py::str& text(const char* s) {
+    auto it = texts_.find(s);
+    if (it == texts_.end()) it = texts_.emplace(s, py::str(s)).first;
+    return it->second;
+  }
+  py::object object_array(py::ssize_t n) const { return empty_(n, "object"); }  // n Nones
+
+ private:
+  py::object empty_;
+  std::unordered_map<std::string, std::pair<py::str, py::str>> keys_;
+  std::unordered_map<std::string, py::str> texts_;
+};
 
 // One info per environment, or nullptr where an environment has none (SAME_STEP final_info).
 using InfoColumn = std::vector<const StepInfo*>;
 
+// Masks that are all True (a key every environment has: nearly all of them) share one read-only
+// array per call, so a batch costs one numpy allocation per key, not two.
 class InfoBatch {
  public:
-  explicit InfoBatch(const InfoColumn& infos) : infos_(infos), n_(static_cast<py::ssize_t>(infos.size())) {}
+  InfoBatch(const InfoColumn& infos, Names& names)
+      : infos_(infos), names_(names), n_(static_cast<py::ssize_t>(infos.size())) {
+    all_present_ = true;
+    for (const StepInfo* i : infos_) all_present_ = all_present_ && i != nullptr;
+    if (all_present_) {
+      all_ = py::array_t<bool>(n_);
+      std::fill_n(all_.mutable_data(), n_, true);
+      all_.attr("flags").attr("writeable") = false;
+    }
+  }
 
   // d[key] = get(info) where the info exists and has the value (has(info)), else 0; d["_key"]
   // says where.
   template <class T, class Get, class Has>
   void put(py::dict& d, const char* key, Get get, Has has) const {
     py::array_t<T> values(n_);
-    py::array_t<bool> mask(n_);
     T* v = values.mutable_data();
-    bool* m = mask.mutable_data();
+    bool all = true;
     for (py::ssize_t i = 0; i < n_; ++i) {
       const StepInfo* info = infos_[static_cast<std::size_t>(i)];
-      m[i] = info != nullptr && has(*info);
-      v[i] = m[i] ? static_cast<T>(get(*info)) : T{};
+      const bool present = info != nullptr && has(*info);
+      all = all && present;
+      v[i] = present ? static_cast<T>(get(*info)) : T{};
     }
-    d[key] = values;
-    d[(std::string("_") + key).c_str()] = mask;
+    const auto& [name, mask_name] = names_.key(key);
+    d[name] = values;
+    d[mask_name] = all ? py::object(all_) : masked(has);
   }
   template <class T, class Get>
   void put(py::dict& d, const char* key, Get get) const {
@@ -53,10 +87,21 @@ class InfoBatch {
   }
   // A nested dict and its mask (where the info exists).
   void put_dict(py::dict& d, const char* key, const py::dict& sub) const {
+    const auto& [name, mask_name] = names_.key(key);
+    d[name] = sub;
+    d[mask_name] =
+        all_present_ ? py::object(all_) : masked([](const StepInfo&) { return true; });
+  }
+
+  // A new mask: where the info exists and has(info).
+  template <class Has>
+  py::object masked(Has has) const {
     py::array_t<bool> mask(n_);
-    for (py::ssize_t i = 0; i < n_; ++i) mask.mutable_data()[i] = infos_[static_cast<std::size_t>(i)] != nullptr;
-    d[key] = sub;
-    d[(std::string("_") + key).c_str()] = mask;
+    for (py::ssize_t i = 0; i < n_; ++i) {
+      const StepInfo* info = infos_[static_cast<std::size_t>(i)];
+      mask.mutable_data()[i] = info != nullptr && has(*info);
+    }
+    return mask;
   }
 
   py::dict build() const {
@@ -67,16 +112,14 @@ class InfoBatch {
     if (!any) return d;
     put<bool>(d, "success", [](const StepInfo& i) { return i.success; });
     {
-      py::object values = object_array(n_);
-      py::array_t<bool> mask(n_);
+      py::object values = names_.object_array(n_);
       for (py::ssize_t k = 0; k < n_; ++k) {
         const StepInfo* info = infos_[static_cast<std::size_t>(k)];
-        mask.mutable_data()[k] = info != nullptr;
         const char* r = info ? to_string(info->reason) : nullptr;
-        values[py::int_(k)] = info ? py::object(py::str(*r ? r : "none")) : py::object(py::none());
+        values[py::int_(k)] = info ? py::object(names_.text(*r ? r : "none")) : py::object(py::none());
       }
       d["reason"] = values;
-      d["_reason"] = mask;
+      d["_reason"] = all_present_ ? py::object(all_) : masked([](const StepInfo&) { return true; });
     }
     put<std::int64_t>(d, "steps", [](const StepInfo& i) { return i.steps; });
     put<double>(d, "distance", [](const StepInfo& i) { return i.distance; });
@@ -109,7 +152,10 @@ class InfoBatch {
 
  private:
   const InfoColumn& infos_;
+  Names& names_;
   py::ssize_t n_;
+  bool all_present_ = true;
+  py::array_t<bool> all_;  // n_ x True, read-only (when all_present_)
 };
 
 AutoresetMode autoreset_mode(const std::string& name) {
@@ -137,7 +183,7 @@ class VecCore {
     }
     InfoColumn infos;
     for (const auto& s : *out) infos.push_back(&s.result.info);
-    return py::make_tuple(obs, InfoBatch(infos).build());
+    return py::make_tuple(obs, InfoBatch(infos, names_).build());
   }
 
   py::tuple step(py::handle actions) {
@@ -165,7 +211,7 @@ class VecCore {
     }
     InfoColumn infos;
     for (const auto& s : *out) infos.push_back(&s.result.info);
-    py::dict info = InfoBatch(infos).build();
+    py::dict info = InfoBatch(infos, names_).build();
     if (vec_.autoreset_mode() == AutoresetMode::kSameStep) add_final(*out, info);
     return py::make_tuple(obs, rewards, terminated, truncated, info);
   }
@@ -189,12 +235,12 @@ class VecCore {
 
   // SAME_STEP: final_obs (object array, the finished episode's last observation) and
   // final_info (a vector info over the environments that finished), with their masks.
-  void add_final(const std::vector<VecStep>& out, py::dict& info) const {
+  void add_final(const std::vector<VecStep>& out, py::dict& info) {
     bool any = false;
     for (const auto& s : out) any = any || s.has_final;
     if (!any) return;
     const auto n = static_cast<py::ssize_t>(out.size());
-    py::object final_obs = object_array(n);
+    py::object final_obs = names_.object_array(n);
     py::array_t<bool> mask(n), info_mask(n);
     InfoColumn finals;
     for (py::ssize_t i = 0; i < n; ++i) {
@@ -205,7 +251,7 @@ class VecCore {
     }
     info["final_obs"] = final_obs;
     info["_final_obs"] = mask;
-    info["final_info"] = InfoBatch(finals).build();
+    info["final_info"] = InfoBatch(finals, names_).build();
     info["_final_info"] = info_mask;
   }
 
@@ -214,6 +260,7 @@ class VecCore {
   bool copy_ = true;
   std::optional<py::array_t<float>> buffer_;
   std::vector<std::vector<double>> actions_;
+  Names names_;
   std::mutex mu_;
 };
 

@@ -116,6 +116,7 @@ def test_infos_are_dicts_of_arrays_with_masks():
     assert infos["success"].dtype == np.bool_ and infos["reason"].dtype == object
     assert list(infos["reason"]) == ["none"] * 4
     assert not infos["_arrival_speed"].any(), "not in the success pose: masked off"
+    assert not infos["_steps"].flags.writeable, "the all-True mask is shared, read-only"
     terms = [k for k in infos["reward_terms"] if not k.startswith("_")]
     assert len(terms) >= 2 and all(infos["reward_terms"][f"_{k}"].all() for k in terms)
     assert infos["contact"]["by_zone"]["cone"].shape == (4,)
