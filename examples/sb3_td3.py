@@ -12,6 +12,7 @@ Gymnasium Env: docksim.make() (or gymnasium.make("docksim/Paper2D-v0")).
 """
 
 import argparse
+import importlib.util
 from pathlib import Path
 
 import numpy as np
@@ -50,7 +51,7 @@ def main() -> None:
         policy_kwargs=dict(net_arch=[400, 300, 200, 100]),
         seed=args.seed,
         verbose=1,
-        tensorboard_log=str(args.out / "tb"),
+        tensorboard_log=str(args.out / "tb") if importlib.util.find_spec("tensorboard") else None,
     )
     model.learn(total_timesteps=args.steps)
     args.out.mkdir(parents=True, exist_ok=True)
