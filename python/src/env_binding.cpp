@@ -67,7 +67,7 @@ class EnvCore {
     std::vector<std::uint8_t> rgb;
     {
       py::gil_scoped_release unlocked;
-      rgb = frames_.render(*scenario_, trail_, docked_, options);
+      rgb = frames_.render(*scenario_, trail_, docked_, ended_, options);
     }
     py::array_t<std::uint8_t> out({options.height, options.width, 3});
     std::copy(rgb.begin(), rgb.end(), out.mutable_data());

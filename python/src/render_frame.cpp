@@ -28,11 +28,12 @@ TrajectoryData EpisodeTrail::trajectory(bool docked) const {
 }
 
 std::vector<std::uint8_t> FrameRenderer::render(const ScenarioDef& scenario, const EpisodeTrail& trail, bool docked,
-                                                const FrameOptions& o) {
+                                                bool ended, const FrameOptions& o) {
   if (trail.size() == 0) throw std::invalid_argument("docksim: render() needs a reset() first (no episode yet)");
   FigureOptions fo;
   fo.zones_on_top = o.camera == CameraDef::Kind::kTop;
-  const Figure figure = build_figure(scenario, {trail.trajectory(docked)}, fo);
+  Figure figure = build_figure(scenario, {trail.trajectory(docked)}, fo);
+  figure.scene.polylines.back().end_marker = ended;  // the path: build_figure adds it last
   CameraDef cam = figure_camera(figure, o.camera, o.width, o.height);
   cam.samples = o.samples;
   if (o.docking_view) cam.view_bounds_W = docking_view_bounds(figure);

@@ -38,10 +38,11 @@ struct FrameOptions {
 // Keeps one OSMesa context for every frame of an environment (made at the first frame).
 class FrameRenderer {
  public:
-  // Pixels, row-major from the top row, 3 bytes (RGB) each, width*height*3 bytes.
-  // Throws std::invalid_argument for bad sizes or an empty trail.
+  // Pixels, row-major from the top row, 3 bytes (RGB) each, width*height*3 bytes. The path ends
+  // in a square once the episode has ended (green: docked, red: not). Throws
+  // std::invalid_argument for bad sizes or an empty trail.
   std::vector<std::uint8_t> render(const ScenarioDef& scenario, const EpisodeTrail& trail, bool docked,
-                                   const FrameOptions& options);
+                                   bool ended, const FrameOptions& options);
 
  private:
   std::unique_ptr<Renderer> renderer_;
