@@ -16,6 +16,11 @@ if(CMAKE_CXX_FLAGS MATCHES "fsanitize")
   set(docksim_python_default OFF)  # a sanitized extension does not load into a plain python3
 endif()
 option(DOCKSIM_PYTHON "Build the Python package docksim (python/; needs pybind11)" ${docksim_python_default})
+if(DOCKSIM_PYTHON)
+  # The extension is a shared object: every static library it links must be position-independent
+  # code (-fno-semantic-interposition on docksim_flags below keeps results bit-identical).
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -43,6 +48,11 @@ target_compile_options(docksim_flags INTERFACE -Wall -Wextra -Wpedantic -Wno-may
   $<$<CONFIG:Release>:-O3>)
 if(DOCKSIM_NATIVE)
   target_compile_options(docksim_flags INTERFACE $<$<CONFIG:Release,RelWithDebInfo>:-march=native>)
+endif()
+if(DOCKSIM_PYTHON)
+  # Position-independent libraries without interposable functions: the optimiser sees them as it
+  # sees the default PIE executables, so the CLI's results do not change (golden hashes).
+  target_compile_options(docksim_flags INTERFACE -fno-semantic-interposition)
 endif()
 
 add_subdirectory(engine)
