@@ -17,6 +17,10 @@ add_executable(docksim_bench_env env_bench.cpp)
 target_compile_definitions(docksim_bench_env PRIVATE DOCKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(docksim_bench_env PRIVATE docksim docksim_control benchmark::benchmark)
 
+add_executable(docksim_bench_memory memory_bench.cpp)
+target_compile_definitions(docksim_bench_memory PRIVATE DOCKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(docksim_bench_memory PRIVATE docksim benchmark::benchmark)
+
 # Renderer: one 1280x720 snapshot with context creation, and per frame of a 100-frame sequence.
 add_executable(docksim_bench_render render_bench.cpp)
 target_compile_definitions(docksim_bench_render PRIVATE DOCKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -4,7 +4,6 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
-#include <fstream>
 #include <string>
 
 #include "baseline/los_pid.h"
@@ -96,35 +95,11 @@ void BM_DockingPhaseStep(benchmark::State& st, const char* name) {
   st.counters["env_steps"] = benchmark::Counter(static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
 }
 
-// Memory: peak resident set of the process after making N environments (one VecEnv) and
-// stepping each 150 times; counters rss_MB and MB_per_env_beyond_first (run alone: peak RSS is
-// per process). The station mesh, the map and the model are shared between the environments.
-double peak_rss_mb() {
-  std::ifstream f("/proc/self/status");
-  for (std::string line; std::getline(f, line);)
-    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
-  return 0.0;
-}
-
-void BM_VecEnvMemory(benchmark::State& st) {
-  const int n = static_cast<int>(st.range(0));
-  const double before = peak_rss_mb();
-  for (auto _ : st) {
-    VecEnv vec(scenario("paper-2d"), n, 2);
-    vec.reset(0);
-    std::vector<std::vector<double>> a(static_cast<std::size_t>(n), std::vector<double>(vec.action_space().size(), 0.3));
-    for (int k = 0; k < 150; ++k) vec.step(a);
-    st.counters["rss_MB"] = peak_rss_mb();
-  }
-  st.counters["rss_before_MB"] = before;
-}
-
 }  // namespace
 
 BENCHMARK(BM_FreeWaterStep)->UseRealTime();
 BENCHMARK_CAPTURE(BM_DockingPhaseStep, paper2d, "paper-2d")->UseManualTime();
 BENCHMARK_CAPTURE(BM_DockingPhaseStep, pyramid3d, "pyramid-3d")->UseManualTime();
-BENCHMARK(BM_VecEnvMemory)->Arg(1)->Arg(64)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Env, paper2d_1thread, "paper-2d")->UseRealTime();
 BENCHMARK_CAPTURE(BM_Env, pyramid3d_1thread, "pyramid-3d")->UseRealTime();
 BENCHMARK_CAPTURE(BM_VecEnv, paper2d_2envs_2threads, "paper-2d", 2, 2)->UseRealTime();
