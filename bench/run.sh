@@ -22,8 +22,11 @@ mkdir -p "$out"
 } > "$out/machine.txt"
 for prog in "$build"/bench/docksim_bench_*; do
   name=$(basename "$prog")
-  "$prog" --benchmark_out="$out/${name#docksim_bench_}.csv" --benchmark_out_format=csv \
+  json=$(mktemp)
+  "$prog" --benchmark_out="$json" --benchmark_out_format=json \
           --benchmark_repetitions=3 --benchmark_report_aggregates_only=true > /dev/null
+  /usr/bin/python3 "$root/bench/json_to_csv.py" "$json" "$out/${name#docksim_bench_}.csv"  # see json_to_csv.py
+  rm -f "$json"
   /usr/bin/python3 "$root/bench/ratios.py" "$out/${name#docksim_bench_}.csv"
 done
 echo "results in $out"
