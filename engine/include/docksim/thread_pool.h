@@ -3,9 +3,10 @@
 // (T workers, the calling thread is worker 0), and returns when all are done, rethrowing the
 // first exception. Which worker runs an index depends only on the index and T, and jobs that
 // share nothing give the same results for any T (the vector environment, the trainer's
-// environments, the twin critics).
+// environments, the twin critics). Hand-overs spin briefly before they sleep (thread_pool.cpp).
 #pragma once
 
+#include <atomic>
 #include <condition_variable>
 #include <cstdint>
 #include <exception>
@@ -31,13 +32,14 @@ class ThreadPool {
 
   int workers_ = 1;
   std::vector<std::thread> threads_;
+  static constexpr std::uint64_t kStop = ~std::uint64_t{0};  // generation_ when the pool is destroyed
   std::mutex mu_;
   std::condition_variable cv_start_, cv_done_;
   const std::function<void(int)>* job_ = nullptr;
   int n_ = 0;
-  std::uint64_t generation_ = 0;
-  int pending_ = 0;
-  bool stop_ = false;
+  std::atomic<std::uint64_t> generation_{0};
+  std::atomic<int> pending_{0};
+  bool stop_ = false;  // guarded by mu_
   std::exception_ptr error_;
 };
 

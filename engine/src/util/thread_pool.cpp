@@ -1,10 +1,35 @@
 #include "docksim/thread_pool.h"
 
+#include <chrono>
 #include <stdexcept>
 
 #include <fmt/format.h>
 
 namespace docksim {
+
+namespace {
+
+// A hand-over between threads through a condition variable costs tens of microseconds on a
+// virtual machine — more than a free-water environment step (about 12 us). So both sides first
+// spin on the atomic for up to kSpin, then sleep on the condition variable; a pool with nothing
+// to do sleeps after kSpin and costs nothing.
+constexpr auto kSpin = std::chrono::microseconds(200);
+
+template <class Ready>
+bool spin_until(Ready ready) {
+  const auto until = std::chrono::steady_clock::now() + kSpin;
+  while (true) {
+    for (int k = 0; k < 64; ++k) {
+      if (ready()) return true;
+#if defined(__x86_64__) || defined(__i386__)
+      __builtin_ia32_pause();
+#endif
+    }
+    if (std::chrono::steady_clock::now() > until) return false;
+  }
+}
+
+}  // namespace
 
 ThreadPool::ThreadPool(int workers) {
   if (workers < 1) throw std::invalid_argument(fmt::format("a thread pool needs >= 1 worker (got {})", workers));
@@ -16,6 +41,7 @@ ThreadPool::~ThreadPool() {
   {
     std::lock_guard<std::mutex> lock(mu_);
     stop_ = true;
+    generation_.store(kStop, std::memory_order_release);
   }
   cv_start_.notify_all();
   for (auto& t : threads_) t.join();
@@ -24,25 +50,29 @@ ThreadPool::~ThreadPool() {
 void ThreadPool::worker(int t) {
   std::uint64_t seen = 0;
   while (true) {
-    const std::function<void(int)>* job = nullptr;
-    int n = 0;
-    {
+    if (!spin_until([&] { return generation_.load(std::memory_order_acquire) != seen; })) {
       std::unique_lock<std::mutex> lock(mu_);
-      cv_start_.wait(lock, [&] { return stop_ || generation_ != seen; });
+      cv_start_.wait(lock, [&] { return stop_ || generation_.load(std::memory_order_acquire) != seen; });
       if (stop_) return;
-      seen = generation_;
-      job = job_;
-      n = n_;
     }
+    seen = generation_.load(std::memory_order_acquire);
+    if (seen == kStop) return;
+    const std::function<void(int)>* job = job_;
+    const int n = n_;
     std::exception_ptr err;
     try {
       for (int i = t; i < n; i += workers_) (*job)(i);
     } catch (...) {
       err = std::current_exception();
     }
-    std::lock_guard<std::mutex> lock(mu_);
-    if (err && !error_) error_ = err;
-    if (--pending_ == 0) cv_done_.notify_one();
+    if (err) {
+      std::lock_guard<std::mutex> lock(mu_);
+      if (!error_) error_ = err;
+    }
+    if (pending_.fetch_sub(1, std::memory_order_acq_rel) == 1) {
+      std::lock_guard<std::mutex> lock(mu_);
+      cv_done_.notify_one();
+    }
   }
 }
 
@@ -51,13 +81,13 @@ void ThreadPool::run(int n, const std::function<void(int)>& job) {
     for (int i = 0; i < n; ++i) job(i);
     return;
   }
+  job_ = &job;  // published to the workers by the release increment of generation_
+  n_ = n;
+  error_ = nullptr;
+  pending_.store(workers_ - 1, std::memory_order_relaxed);
   {
-    std::lock_guard<std::mutex> lock(mu_);
-    job_ = &job;
-    n_ = n;
-    pending_ = workers_ - 1;
-    error_ = nullptr;
-    ++generation_;
+    std::lock_guard<std::mutex> lock(mu_);  // a worker between its predicate and its wait misses nothing
+    generation_.fetch_add(1, std::memory_order_release);
   }
   cv_start_.notify_all();
   std::exception_ptr err;
@@ -66,8 +96,11 @@ void ThreadPool::run(int n, const std::function<void(int)>& job) {
   } catch (...) {
     err = std::current_exception();
   }
-  std::unique_lock<std::mutex> lock(mu_);
-  cv_done_.wait(lock, [&] { return pending_ == 0; });
+  if (!spin_until([&] { return pending_.load(std::memory_order_acquire) == 0; })) {
+    std::unique_lock<std::mutex> lock(mu_);
+    cv_done_.wait(lock, [&] { return pending_.load(std::memory_order_acquire) == 0; });
+  }
+  std::lock_guard<std::mutex> lock(mu_);
   if (!err) err = error_;
   if (err) std::rethrow_exception(err);
 }
