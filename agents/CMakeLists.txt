@@ -19,6 +19,7 @@ add_library(docksim_rl STATIC
   policy_file.cpp
   ppo.cpp
   replay_buffer.cpp
+  rliable_metrics.cpp
   rollout_buffer.cpp
   sac.cpp
   sha256.cpp
@@ -30,3 +31,9 @@ target_include_directories(docksim_rl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(docksim_rl
   PUBLIC docksim docksim_nn docksim_control nlohmann_json::nlohmann_json
   PRIVATE fmt::fmt yaml-cpp ZLIB::ZLIB)
+
+# Sweeps (sweep/): sweep files, cell claims, aggregation over a sweep directory.
+add_library(docksim_sweep STATIC sweep/sweep_spec.cpp sweep/cell_claim.cpp sweep/sweep_status.cpp
+  sweep/sweep_aggregate.cpp sweep/sweep_outputs.cpp sweep/sweep_tables.cpp)
+target_include_directories(docksim_sweep PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(docksim_sweep PUBLIC docksim_rl PRIVATE fmt::fmt yaml-cpp)

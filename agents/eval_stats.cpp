@@ -8,8 +8,6 @@
 
 namespace docksim::agents {
 
-namespace {
-
 double percentile(std::vector<double> v, double q) {  // numpy.percentile, method "linear"
   std::sort(v.begin(), v.end());
   const double pos = q / 100.0 * static_cast<double>(v.size() - 1);
@@ -17,8 +15,6 @@ double percentile(std::vector<double> v, double q) {  // numpy.percentile, metho
   const auto hi = std::min(lo + 1, v.size() - 1);
   return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
 }
-
-}  // namespace
 
 double interquartile_mean(std::vector<double> x) {
   if (x.empty()) return std::numeric_limits<double>::quiet_NaN();

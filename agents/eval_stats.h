@@ -13,6 +13,8 @@
 namespace docksim::agents {
 
 double interquartile_mean(std::vector<double> x);
+// numpy.percentile(v, q) with its default linear interpolation; q in [0, 100], v not empty.
+double percentile(std::vector<double> v, double q);
 
 struct Interval {
   double estimate = 0, low = 0, high = 0;
