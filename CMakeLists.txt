@@ -39,6 +39,16 @@ find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
+# MPI (OpenMPI: Debian's libopenmpi-dev): data-parallel PPO and `docksim sweep --executor mpi`
+# (agents/mpi/). On when found, off under the sanitizers (OpenMPI's own allocations are not
+# LeakSanitizer-clean); without it both say which packages to install.
+set(MPI_CXX_SKIP_MPICXX ON)  # MPI's C API from C++ (not the removed C++ bindings)
+find_package(MPI COMPONENTS CXX QUIET)
+set(docksim_mpi_default ${MPI_CXX_FOUND})
+if(CMAKE_CXX_FLAGS MATCHES "fsanitize")
+  set(docksim_mpi_default OFF)
+endif()
+option(DOCKSIM_MPI "Build with MPI: data-parallel PPO, docksim sweep --executor mpi (needs OpenMPI)" ${docksim_mpi_default})
 
 # Flags shared by every docksim target.
 add_library(docksim_flags INTERFACE)

@@ -12,6 +12,7 @@ add_library(docksim_rl STATIC
   agent.cpp
   archive.cpp
   config.cpp
+  data_parallel.cpp
   eval_stats.cpp
   npz.cpp
   obs_normalizer.cpp
@@ -37,3 +38,11 @@ add_library(docksim_sweep STATIC sweep/sweep_spec.cpp sweep/cell_claim.cpp sweep
   sweep/sweep_aggregate.cpp sweep/sweep_outputs.cpp sweep/sweep_tables.cpp)
 target_include_directories(docksim_sweep PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(docksim_sweep PUBLIC docksim_rl PRIVATE fmt::fmt yaml-cpp)
+
+# MPI (mpi/): the one module that includes <mpi.h> (DOCKSIM_MPI, top-level CMakeLists.txt).
+if(DOCKSIM_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  add_library(docksim_mpi STATIC mpi/mpi_world.cpp)
+  target_include_directories(docksim_mpi PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(docksim_mpi PUBLIC docksim_flags PRIVATE MPI::MPI_CXX fmt::fmt)
+endif()

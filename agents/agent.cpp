@@ -18,6 +18,11 @@ std::vector<double> Agent::take_losses() {
   return last_losses_;
 }
 
+void Agent::set_data_parallel(DataParallel*) {
+  throw std::invalid_argument("data-parallel training over MPI ranks is implemented for PPO only (got " + algorithm() +
+                              "): train " + algorithm() + " in one process, or run several seeds as a sweep");
+}
+
 void Agent::both(const std::function<void()>& a, const std::function<void()>& b) {
   if (!pool_ || pool_->size() < 2) {
     a();

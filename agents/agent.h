@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "archive.h"
+#include "data_parallel.h"
 #include "docksim/thread_pool.h"
 #include "nn/mlp.h"
 #include "obs_normalizer.h"
@@ -39,6 +40,11 @@ class Agent {
   // Threads for work that splits exactly in two (the twin critics); null: one thread. The
   // results do not depend on it.
   void set_thread_pool(ThreadPool* pool) { pool_ = pool; }
+  // Data-parallel training over the ranks of `dp` (data_parallel.h; PPO only: the others throw
+  // std::invalid_argument). Called once, before training or load().
+  virtual void set_data_parallel(DataParallel* dp);
+  // Data parallel: merges what every rank has seen into statistics shared by all (collective).
+  virtual void sync_statistics() {}
 
   // Exploration actions [A, N] for the raw observations [D, N].
   virtual void act(const nn::Matrix& obs, nn::Matrix& actions) = 0;

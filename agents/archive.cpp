@@ -70,18 +70,30 @@ std::vector<double> Archive::get_f64(const std::string& name, std::size_t expect
   return a.as_f64();
 }
 
-void Archive::save(const std::string& path) const {
+namespace {
+std::vector<NpyArray> with_meta(const nlohmann::json& meta, const std::vector<NpyArray>& arrays) {
   const std::string text = meta.dump();
   std::vector<NpyArray> all;
   all.push_back(NpyArray::u8("meta", {reinterpret_cast<const std::uint8_t*>(text.data()), text.size()}));
-  all.insert(all.end(), arrays_.begin(), arrays_.end());
-  write_npz(path, all);
+  all.insert(all.end(), arrays.begin(), arrays.end());
+  return all;
+}
+}  // namespace
+
+void Archive::save(const std::string& path) const { write_npz(path, with_meta(meta, arrays_)); }
+
+std::vector<std::uint8_t> Archive::to_bytes() const { return npz_bytes(with_meta(meta, arrays_)); }
+
+Archive Archive::load(const std::string& path) { return from_arrays(read_npz(path), path); }
+
+Archive Archive::from_bytes(const std::vector<std::uint8_t>& bytes, const std::string& where) {
+  return from_arrays(parse_npz(bytes, where), where);
 }
 
-Archive Archive::load(const std::string& path) {
+Archive Archive::from_arrays(std::vector<NpyArray> arrays, const std::string& path) {
   Archive ar;
   ar.file_ = path;
-  for (auto& a : read_npz(path)) {
+  for (auto& a : arrays) {
     if (a.name == "meta") {
       const std::string text(a.bytes.begin(), a.bytes.end());
       try {

@@ -37,9 +37,13 @@ class Archive {
 
   void save(const std::string& path) const;   // atomic
   static Archive load(const std::string& path);
+  // The same as the bytes of a .npz file (data-parallel checkpoints carry each rank's archive).
+  std::vector<std::uint8_t> to_bytes() const;
+  static Archive from_bytes(const std::vector<std::uint8_t>& bytes, const std::string& where);
   const std::string& file() const { return file_; }
 
  private:
+  static Archive from_arrays(std::vector<NpyArray> arrays, const std::string& path);
   std::vector<NpyArray> arrays_;
   std::map<std::string, std::size_t> index_;
   std::string file_;

@@ -172,13 +172,13 @@ void write_file_atomic(const std::string& path, std::span<const std::uint8_t> by
 }
 
 // ---- zip, stored ----------------------------------------------------------------------------
-void write_npz(const std::string& path, const std::vector<NpyArray>& arrays) {
+std::vector<std::uint8_t> npz_bytes(const std::vector<NpyArray>& arrays) {
   std::vector<std::uint8_t> out, central;
   for (const auto& a : arrays) {
     const std::vector<std::uint8_t> data = npy_bytes(a);
     const std::string name = a.name + ".npy";
     if (data.size() >= 0xffffffffu || out.size() >= 0xffffffffu)
-      throw std::runtime_error(fmt::format("{}: array '{}' too large for a zip without ZIP64", path, a.name));
+      throw std::runtime_error(fmt::format("array '{}' too large for a zip without ZIP64", a.name));
     const auto crc = static_cast<std::uint32_t>(::crc32(0L, data.data(), static_cast<uInt>(data.size())));
     const auto offset = static_cast<std::uint32_t>(out.size());
     const auto size = static_cast<std::uint32_t>(data.size());
@@ -199,13 +199,21 @@ void write_npz(const std::string& path, const std::vector<NpyArray>& arrays) {
   put32(out, 0x06054b50); put16(out, 0); put16(out, 0);
   put16(out, static_cast<std::uint32_t>(arrays.size())); put16(out, static_cast<std::uint32_t>(arrays.size()));
   put32(out, static_cast<std::uint32_t>(central.size())); put32(out, cd_offset); put16(out, 0);
-  write_file_atomic(path, out);
+  return out;
+}
+
+void write_npz(const std::string& path, const std::vector<NpyArray>& arrays) {
+  write_file_atomic(path, npz_bytes(arrays));
 }
 
 std::vector<NpyArray> read_npz(const std::string& path) {
   std::ifstream f(path, std::ios::binary);
   if (!f) throw LoadError({path, 0, 0}, "", "cannot open file");
   const std::vector<std::uint8_t> b((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  return parse_npz(b, path);
+}
+
+std::vector<NpyArray> parse_npz(const std::vector<std::uint8_t>& b, const std::string& path) {
   auto fail = [&](const std::string& what) { return LoadError({path, 0, 0}, "", what); };
   if (b.size() < 4 || get32(b.data()) != 0x04034b50) {
     if (b.size() >= 22 && get32(b.data()) == 0x06054b50) return {};  // an empty zip

@@ -47,6 +47,9 @@ void write_npz(const std::string& path, const std::vector<NpyArray>& arrays);
 // Reads every array. Throws LoadError "path: problem" (not a zip, truncated, CRC mismatch,
 // compressed entry, bad .npy header, unsupported dtype, duplicate names).
 std::vector<NpyArray> read_npz(const std::string& path);
+// The same in memory (the bytes of a .npz file; `where` names them in messages).
+std::vector<std::uint8_t> npz_bytes(const std::vector<NpyArray>& arrays);
+std::vector<NpyArray> parse_npz(const std::vector<std::uint8_t>& bytes, const std::string& where);
 
 // The bytes of a whole file written atomically (temporary + rename): checkpoints use this too.
 void write_file_atomic(const std::string& path, std::span<const std::uint8_t> bytes);

@@ -12,6 +12,18 @@ void RunningMeanStd::merge(std::size_t i, double m, double v, double n) {
   var[i] = (var[i] * count + v * n + delta * delta * count * n / total) / total;
 }
 
+void RunningMeanStd::merge(const RunningMeanStd& o) {
+  if (o.count <= 0) return;
+  for (std::size_t i = 0; i < mean.size(); ++i) merge(i, o.mean[i], o.var[i], o.count);
+  count += o.count;
+}
+
+RunningMeanStd RunningMeanStd::empty(std::size_t n) {
+  RunningMeanStd r(n);
+  r.count = 0;
+  return r;
+}
+
 void RunningMeanStd::update(const nn::Matrix& batch) {
   if (batch.cols() == 0) return;
   const double n = static_cast<double>(batch.cols());
@@ -37,6 +49,25 @@ void RunningMeanStd::update(std::span<const double> values) {
   count += n;
 }
 
+namespace {
+// The statistics of the last merge with every rank's pending statistics merged in, rank by rank.
+void merge_into(RunningMeanStd& rms, RunningMeanStd& base, RunningMeanStd& pending,
+                const std::vector<RunningMeanStd>& by_rank) {
+  rms = base;
+  for (const auto& p : by_rank) rms.merge(p);
+  base = rms;
+  pending = RunningMeanStd::empty(rms.mean.size());
+}
+}  // namespace
+
+void ObsNormalizer::merge_ranks(const std::vector<RunningMeanStd>& by_rank) {
+  if (enabled_) merge_into(rms_, base_, pending_, by_rank);
+}
+
+void RewardScaler::merge_ranks(const std::vector<RunningMeanStd>& by_rank) {
+  if (enabled_) merge_into(rms_, base_, pending_, by_rank);
+}
+
 void ObsNormalizer::normalize(const nn::Matrix& raw, nn::Matrix& out) const {
   if (&out != &raw) out.resize(raw.rows(), raw.cols());
   if (!enabled_) {
@@ -55,6 +86,7 @@ void RewardScaler::scale(std::vector<double>& rewards, const std::vector<std::ui
   if (!enabled_) return;
   for (std::size_t i = 0; i < rewards.size(); ++i) returns_[i] = returns_[i] * gamma_ + rewards[i];
   rms_.update(returns_);
+  if (shared_) pending_.update(returns_);
   const double s = std::sqrt(rms_.var[0] + epsilon_);
   for (std::size_t i = 0; i < rewards.size(); ++i) {
     rewards[i] = std::clamp(rewards[i] / s, -clip_, clip_);

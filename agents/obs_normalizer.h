@@ -29,6 +29,10 @@ struct RunningMeanStd {
   void update(std::span<const double> values);
   // The batch's mean and population variance of dimension i, merged in.
   void merge(std::size_t i, double batch_mean, double batch_var, double n);
+  // Another set of statistics (of `other.count` samples) merged in, every dimension.
+  void merge(const RunningMeanStd& other);
+  // Statistics of no sample yet (count 0), to accumulate a batch of batches in.
+  static RunningMeanStd empty(std::size_t n);
 };
 
 class ObsNormalizer {
@@ -43,15 +47,28 @@ class ObsNormalizer {
   RunningMeanStd& stats() { return rms_; }
   const RunningMeanStd& stats() const { return rms_; }
   void update(const nn::Matrix& obs) {
-    if (enabled_) rms_.update(obs);
+    if (!enabled_) return;
+    rms_.update(obs);
+    if (shared_) pending_.update(obs);
   }
+  // Data parallel (ppo.h), as RLlib's MeanStdFilter: each rank updates its statistics with its
+  // own observations and also keeps them apart (pending()); merge_ranks() makes the statistics
+  // those of the last merge with every rank's pending ones merged in, the same on every rank.
+  void set_shared(bool on) {
+    shared_ = on;
+    base_ = rms_;
+    pending_ = RunningMeanStd::empty(rms_.mean.size());
+  }
+  RunningMeanStd& pending() { return pending_; }
+  RunningMeanStd& base() { return base_; }
+  void merge_ranks(const std::vector<RunningMeanStd>& pending_by_rank);
   // out may alias raw.
   void normalize(const nn::Matrix& raw, nn::Matrix& out) const;
 
  private:
-  bool enabled_ = false;
+  bool enabled_ = false, shared_ = false;
   double epsilon_ = 1e-8, clip_ = 10.0;
-  RunningMeanStd rms_;
+  RunningMeanStd rms_, base_, pending_;
 };
 
 class RewardScaler {
@@ -65,11 +82,20 @@ class RewardScaler {
   const RunningMeanStd& stats() const { return rms_; }
   std::vector<double>& returns() { return returns_; }
   const std::vector<double>& returns() const { return returns_; }
+  // As ObsNormalizer::set_shared, for the statistics of the discounted returns.
+  void set_shared(bool on) {
+    shared_ = on;
+    base_ = rms_;
+    pending_ = RunningMeanStd::empty(1);
+  }
+  RunningMeanStd& pending() { return pending_; }
+  RunningMeanStd& base() { return base_; }
+  void merge_ranks(const std::vector<RunningMeanStd>& pending_by_rank);
 
  private:
-  bool enabled_;
+  bool enabled_, shared_ = false;
   double gamma_, epsilon_, clip_;
-  RunningMeanStd rms_;
+  RunningMeanStd rms_, base_, pending_;
   std::vector<double> returns_;
 };
 

@@ -52,9 +52,26 @@ class PpoAgent final : public Agent {
   PolicyFile export_policy() override { return policy_from(policy_.mean_net(), static_cast<int>(A_), "clip"); }
   void save(Archive& ar) override;
   void load(const Archive& ar) override;
+  // Data parallel (data_parallel.h), as Spinning Up's PPO: rank 0's parameters on every rank
+  // now; each minibatch's gradient averaged over the ranks (allreduce), its advantages
+  // normalised with the statistics of all ranks' minibatches together; the KL early stop and
+  // the logged losses on the ranks' means; after each update the parameters are checked to be
+  // identical on every rank. The observation and return statistics are merged over the ranks
+  // at the end of every rollout (during a rollout they stay as they were: no communication
+  // per step). Each rank gets n_steps / ranks and batch_size / ranks in its config
+  // (trainer.cpp): the rollouts and minibatches of all ranks together have the configured sizes.
+  void set_data_parallel(DataParallel* dp) override;
+  void sync_statistics() override;
   void update();
 
  private:
+  void advantage_stats_across_ranks(const std::vector<std::int64_t>& perm);
+  void average_gradients();
+  void check_parameters_identical();
+  DataParallel* dp_ = nullptr;
+  std::vector<float> grad_buf_;
+  std::vector<double> mb_mean_, mb_std_;  // this epoch's minibatch advantage statistics (data parallel)
+  std::int64_t updates_ = 0;
   PpoConfig c_;
   nn::Index D_, A_;
   nn::DiagGaussianPolicy policy_;

@@ -1,5 +1,6 @@
 #include "trainer.h"
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -78,8 +79,9 @@ RunConfig read_run_config(const std::string& run_dir) {
   return config_from(ar.meta.at("config"), path);
 }
 
-std::unique_ptr<Agent> make_agent(const RunConfig& c, nn::Index D, nn::Index A) {
-  const std::uint64_t seed = derive_seed(static_cast<std::uint64_t>(c.train.seed), 1);
+std::unique_ptr<Agent> make_agent(const RunConfig& c, nn::Index D, nn::Index A, int rank) {
+  std::uint64_t seed = derive_seed(static_cast<std::uint64_t>(c.train.seed), 1);
+  if (rank > 0) seed = derive_seed(seed, static_cast<std::uint64_t>(rank));
   if (c.algo == "td3") return std::make_unique<Td3Agent>(c.td3, D, A, seed);
   if (c.algo == "sac") return std::make_unique<SacAgent>(c.sac, D, A, seed);
   if (c.algo == "ppo") return std::make_unique<PpoAgent>(c.ppo, D, A, seed);
@@ -123,6 +125,24 @@ TrainResult train(const RunConfig& cfg, const TrainOptions& o) {
   const auto seed = static_cast<std::uint64_t>(tc.seed);
   if (tc.steps < 1 || tc.eval_episodes < 1 || tc.eval_every < 0 || tc.checkpoint_every < 0 || tc.threads < 1)
     throw std::invalid_argument("train.steps, train.eval_episodes and train.threads must be >= 1, *_every >= 0");
+  // ---- data parallel: K ranks, this one is `rank`; rank 0 alone writes (see trainer.h) ------
+  DataParallel* dp = o.parallel && o.parallel->size() > 1 ? o.parallel : nullptr;
+  const int K = dp ? dp->size() : 1, rank = dp ? dp->rank() : 0;
+  const bool writer = rank == 0;
+  RunConfig local = cfg;  // what this rank's agent is built with
+  if (dp) {
+    if (cfg.algo != "ppo")
+      throw std::invalid_argument(fmt::format("data-parallel training over {} MPI ranks is implemented for PPO only "
+                                              "(got {}): train {} in one process, or run its seeds as a sweep",
+                                              K, cfg.algo, cfg.algo));
+    if (cfg.ppo.n_steps % K != 0 || cfg.ppo.batch_size % K != 0)
+      throw std::invalid_argument(fmt::format(
+          "ppo.n_steps ({}) and ppo.batch_size ({}) must be divisible by the number of MPI ranks ({}): each rank "
+          "collects n_steps / ranks steps per environment and takes batch_size / ranks samples of each minibatch",
+          cfg.ppo.n_steps, cfg.ppo.batch_size, K));
+    local.ppo.n_steps /= K;
+    local.ppo.batch_size /= K;
+  }
   ThreadPool pool(static_cast<int>(tc.threads));
 
   // ---- environments and agent -------------------------------------------------------------
@@ -133,9 +153,11 @@ TrainResult train(const RunConfig& cfg, const TrainOptions& o) {
       throw std::invalid_argument(fmt::format("action '{}' must range over [-1, 1] (got [{}, {}])", act_space.names[i],
                                               act_space.low[i], act_space.high[i]));
   const auto D = static_cast<nn::Index>(obs_space.size()), A = static_cast<nn::Index>(act_space.size());
-  std::unique_ptr<Agent> agent = make_agent(cfg, D, A);
+  std::unique_ptr<Agent> agent = make_agent(local, D, A, rank);
   agent->set_thread_pool(&pool);
+  if (dp) agent->set_data_parallel(dp);
   const int N = agent->num_envs();
+  const int env0 = rank * N;  // this rank's first environment among all ranks' K·N
   std::vector<EnvSlot> slots(static_cast<std::size_t>(N));
   for (auto& s : slots) s.env = o.make_env();
 
@@ -159,7 +181,18 @@ TrainResult train(const RunConfig& cfg, const TrainOptions& o) {
   std::ofstream train_log, eval_log;
   if (o.resume) {
     // ---- resume: checkpoint, logs cut back, episodes replayed -----------------------------
-    const Archive ar = Archive::load(ckpt_path);
+    const Archive main_ar = Archive::load(ckpt_path);
+    const int recorded_ranks = main_ar.meta.value("mpi_ranks", 1);
+    if (recorded_ranks != K)
+      throw LoadError({ckpt_path, 0, 0}, "mpi_ranks",
+                      fmt::format("the run was trained on {} MPI rank{} and resumes only on as many (got {}{})",
+                                  recorded_ranks, recorded_ranks == 1 ? "" : "s", K,
+                                  recorded_ranks == 1 ? ": resume it without mpirun" : fmt::format(
+                                      ": resume it with mpirun -n {}", recorded_ranks)));
+    // Rank r > 0 continues from its own state, which rank 0 stored inside its checkpoint.
+    const Archive ar = rank == 0 ? main_ar
+                                 : Archive::from_bytes(main_ar.get(fmt::format("mpi.rank.{}", rank)).bytes,
+                                                       fmt::format("{} (rank {})", ckpt_path, rank));
     nlohmann::json recorded = ar.meta.at("config"), now = config_json;
     for (const char* free_key : {"train.steps", "train.threads"}) {  // neither changes the run's numbers
       recorded.erase(free_key);
@@ -186,7 +219,8 @@ TrainResult train(const RunConfig& cfg, const TrainOptions& o) {
                                                 : m.at("best_return").get<double>();
     best_step = m.at("best_step").get<std::int64_t>();
     for (const auto& [path, key] : {std::pair{train_log_path, "train_log_bytes"}, {eval_log_path, "eval_log_bytes"}}) {
-      const auto bytes = m.at(key).get<std::uintmax_t>();
+      if (!writer) break;
+      const auto bytes = main_ar.meta.at("trainer").at(key).get<std::uintmax_t>();
       if (!fs::is_regular_file(path) || fs::file_size(path) < bytes)
         throw LoadError({path, 0, 0}, "", fmt::format("log shorter than at the checkpoint (expected {} bytes)", bytes));
       fs::resize_file(path, bytes);
@@ -199,7 +233,7 @@ TrainResult train(const RunConfig& cfg, const TrainOptions& o) {
       s.ret = e.at("return").get<double>();
       s.length = e.at("length").get<std::int64_t>();
       s.actions = ar.get_f64(fmt::format("trainer.env.{}.actions", i), static_cast<std::size_t>(s.length * A));
-      StepResult r = s.env->reset(episode_seed(seed, i, s.episode));
+      StepResult r = s.env->reset(episode_seed(seed, env0 + i, s.episode));
       for (std::int64_t t = 0; t < s.length; ++t)
         r = s.env->step(std::span<const double>(s.actions).subspan(static_cast<std::size_t>(t * A), static_cast<std::size_t>(A)));
       for (nn::Index d = 0; d < D; ++d)
@@ -211,13 +245,17 @@ TrainResult train(const RunConfig& cfg, const TrainOptions& o) {
       obs.col(i) = saved_obs.col(i);
     }
     agent->load(ar);
-    train_log.open(train_log_path, std::ios::app);
-    eval_log.open(eval_log_path, std::ios::app);
-  } else {
+    if (writer) {
+      train_log.open(train_log_path, std::ios::app);
+      eval_log.open(eval_log_path, std::ios::app);
+    }
+  } else if (writer) {
     // ---- fresh start ------------------------------------------------------------------------
     {
+      nlohmann::json j = {{"config", config_json}, {"scenario", {{"file", o.scenario_file}, {"sha256", o.scenario_sha256}}}};
+      if (dp) j["mpi_ranks"] = K;
       AtomicFile f((fs::path(o.run_dir) / "config.json").string());
-      f.out() << nlohmann::json{{"config", config_json}, {"scenario", {{"file", o.scenario_file}, {"sha256", o.scenario_sha256}}}}.dump(1) << "\n";
+      f.out() << j.dump(1) << "\n";
       f.commit();
     }
     train_log.open(train_log_path, std::ios::trunc);
@@ -226,13 +264,16 @@ TrainResult train(const RunConfig& cfg, const TrainOptions& o) {
     train_log << "\n";
     eval_log.open(eval_log_path, std::ios::trunc);
     eval_log << "step,episodes,success_rate,mean_return,std_return,mean_steps_to_goal,mean_length\n";
+  }
+  if (!o.resume) {
     for (int i = 0; i < N; ++i) {
-      const StepResult r = slots[static_cast<std::size_t>(i)].env->reset(episode_seed(seed, i, 0));
+      const StepResult r = slots[static_cast<std::size_t>(i)].env->reset(episode_seed(seed, env0 + i, 0));
       obs.col(i) = nn::ConstVecMap<float>(r.obs.data(), D);
     }
     agent->normalizer().update(obs);
+    if (dp) agent->sync_statistics();  // every rank's first observations
   }
-  if (!train_log || !eval_log) throw std::runtime_error("cannot write the logs in " + o.run_dir);
+  if (writer && (!train_log || !eval_log)) throw std::runtime_error("cannot write the logs in " + o.run_dir);
 
   // ---- the pieces of the loop ---------------------------------------------------------------
   const std::int64_t step0 = step;
@@ -247,6 +288,7 @@ TrainResult train(const RunConfig& cfg, const TrainOptions& o) {
     nlohmann::json numbers = config_json;  // what decides the network: not the thread count
     numbers.erase("train.threads");
     p.training = {{"seed", tc.seed}, {"steps", step}, {"config", numbers}};
+    if (dp) p.training["mpi_ranks"] = K;
     return p;
   };
   // periodic: an evaluation on the train.eval_every schedule, the only ones that select
@@ -272,8 +314,10 @@ TrainResult train(const RunConfig& cfg, const TrainOptions& o) {
              << "\n";
   };
   auto checkpoint = [&] {
-    train_log.flush();
-    eval_log.flush();
+    if (writer) {
+      train_log.flush();
+      eval_log.flush();
+    }
     Archive ar;
     agent->save(ar);
     nlohmann::json envs = nlohmann::json::array(), rec = nlohmann::json::array();
@@ -291,13 +335,19 @@ TrainResult train(const RunConfig& cfg, const TrainOptions& o) {
                           {"best_success", best_success},
                           {"best_return", std::isfinite(best_return) ? nlohmann::json(best_return) : nlohmann::json(nullptr)},
                           {"best_step", best_step},
-                          {"train_log_bytes", fs::file_size(train_log_path)},  // flushed above
-                          {"eval_log_bytes", fs::file_size(eval_log_path)}};
+                          {"train_log_bytes", writer ? fs::file_size(train_log_path) : 0},  // flushed above
+                          {"eval_log_bytes", writer ? fs::file_size(eval_log_path) : 0}};
+    if (dp) {  // every rank's own state into rank 0's file (trainer.h)
+      const auto parts = dp->gather_bytes(writer ? std::vector<std::uint8_t>{} : ar.to_bytes());
+      if (!writer) return;
+      ar.meta["mpi_ranks"] = K;
+      for (int r = 1; r < K; ++r) ar.put(NpyArray::u8(fmt::format("mpi.rank.{}", r), parts[static_cast<std::size_t>(r)]));
+    }
     save_policy((fs::path(o.run_dir) / "policy.npz").string(), export_policy());
     ar.save(ckpt_path);
   };
   auto report = [&] {
-    if (!o.on_progress) return;
+    if (!o.on_progress || !writer) return;
     TrainProgress p{step, tc.steps, episodes, wall_before + elapsed(), sps(), 0, 0, last_eval.success_rate};
     for (const auto& [r, s] : recent) {
       p.recent_return += r / static_cast<double>(recent.size());
@@ -312,12 +362,54 @@ TrainResult train(const RunConfig& cfg, const TrainOptions& o) {
   std::vector<std::uint8_t> terminated(static_cast<std::size_t>(N)), truncated(static_cast<std::size_t>(N));
   double last_report = elapsed();
   report();
-  bool evaluated_now = false, checkpointed_now = false;
+  bool evaluated_now = false, checkpointed_now = false, stopped = false;
   std::vector<StepResult> results(static_cast<std::size_t>(N));
+  std::vector<std::array<double, 3>> ended;  // (return, length, success) of the episodes that just ended
+  auto log_episode = [&](std::int64_t at, double ret, double length, double success) {
+    ++episodes;
+    const std::vector<double> losses = agent->take_losses();
+    if (writer) {
+      train_log << at << "," << episodes << "," << csv_number(ret) << "," << static_cast<std::int64_t>(length) << ","
+                << static_cast<int>(success) << "," << csv_number(sps()) << "," << csv_number(wall_before + elapsed());
+      for (double v : losses) train_log << "," << csv_number(v);
+      train_log << "\n";
+    }
+    recent.emplace_back(ret, success);
+    while (static_cast<std::int64_t>(recent.size()) > tc.recent_episodes) recent.pop_front();
+  };
+  // Data parallel: this rank's finished episodes (step, return, length, success) and stop request
+  // since the last exchange; exchange_episodes() gathers every rank's into `exchanged`, ordered by
+  // step, then rank (and returns whether any rank asked to stop).
+  std::vector<std::array<double, 4>> pending_episodes, exchanged;
+  bool stop_pending = false;
+  auto exchange_episodes = [&] {
+    std::vector<std::uint64_t> counts(static_cast<std::size_t>(K));
+    const std::uint64_t mine_n = pending_episodes.size() * 2 + (stop_pending ? 1 : 0);  // count, and the stop bit
+    dp->allgather(std::span<const std::uint64_t>(&mine_n, 1), counts);
+    std::size_t most = 0;
+    bool any_stop = false;
+    for (auto c : counts) {
+      most = std::max<std::size_t>(most, c / 2);
+      any_stop = any_stop || (c & 1);
+    }
+    std::vector<double> mine(4 * most, -1.0), all(4 * most * static_cast<std::size_t>(K));
+    for (std::size_t e = 0; e < pending_episodes.size(); ++e)
+      std::copy(pending_episodes[e].begin(), pending_episodes[e].end(), mine.begin() + static_cast<std::ptrdiff_t>(4 * e));
+    if (most > 0) dp->allgather(mine, all);
+    for (int k = 0; k < K; ++k)
+      for (std::size_t e = 0; e < counts[static_cast<std::size_t>(k)] / 2; ++e) {
+        const double* p = all.data() + 4 * (most * static_cast<std::size_t>(k) + e);
+        exchanged.push_back({p[0], p[1], p[2], p[3]});
+      }
+    std::stable_sort(exchanged.begin(), exchanged.end(), [](const auto& a, const auto& b) { return a[0] < b[0]; });
+    pending_episodes.clear();
+    stop_pending = false;
+    return any_stop;
+  };
   while (step < tc.steps) {
     agent->act(obs, actions);
     const std::int64_t before = step;
-    step += N;
+    step += static_cast<std::int64_t>(N) * K;
     // ---- every environment steps, in parallel (environment i on worker i mod T) ------------
     pool.run(N, [&](int i) {
       EnvSlot& s = slots[static_cast<std::size_t>(i)];
@@ -326,7 +418,8 @@ TrainResult train(const RunConfig& cfg, const TrainOptions& o) {
       results[static_cast<std::size_t>(i)] = s.env->step(a_i);
       s.actions.insert(s.actions.end(), a_i.begin(), a_i.end());
     });
-    // ---- then, in order, the bookkeeping; an episode that ended is logged and restarted ----
+    // ---- then, in order, the bookkeeping; an episode that ended is restarted ---------------
+    ended.clear();
     for (int i = 0; i < N; ++i) {
       EnvSlot& s = slots[static_cast<std::size_t>(i)];
       const StepResult& r = results[static_cast<std::size_t>(i)];
@@ -338,41 +431,57 @@ TrainResult train(const RunConfig& cfg, const TrainOptions& o) {
       final_obs.col(i) = nn::ConstVecMap<float>(r.obs.data(), D);
       next_obs.col(i) = final_obs.col(i);
       if (!r.terminated && !r.truncated) continue;
-      ++episodes;
-      train_log << step << "," << episodes << "," << csv_number(s.ret) << "," << s.length << "," << int(r.info.success)
-                << "," << csv_number(sps()) << "," << csv_number(wall_before + elapsed());
-      for (double v : agent->take_losses()) train_log << "," << csv_number(v);
-      train_log << "\n";
-      recent.emplace_back(s.ret, r.info.success ? 1.0 : 0.0);
-      while (static_cast<std::int64_t>(recent.size()) > tc.recent_episodes) recent.pop_front();
+      ended.push_back({s.ret, static_cast<double>(s.length), r.info.success ? 1.0 : 0.0});
       s.actions.clear();
       s.ret = 0;
       s.length = 0;
-      const StepResult r0 = s.env->reset(episode_seed(seed, i, ++s.episode));
+      const StepResult r0 = s.env->reset(episode_seed(seed, env0 + i, ++s.episode));
       next_obs.col(i) = nn::ConstVecMap<float>(r0.obs.data(), D);
     }
+    bool stop = o.stop_requested && o.stop_requested();
     agent->normalizer().update(next_obs);
+    if (dp) {
+      // ---- data parallel: episodes (and a stop) wait for the next exchange: at each rollout's
+      //      end, before a checkpoint and at the end (no communication on the other steps) ----
+      for (const auto& e : ended) pending_episodes.push_back({static_cast<double>(step), e[0], e[1], e[2]});
+      ended.clear();
+      stop_pending = stop_pending || stop;
+      stop = false;
+      const std::int64_t iteration = step / (static_cast<std::int64_t>(N) * K);
+      if (iteration % local.ppo.n_steps == 0 || crossed(tc.checkpoint_every, before) || step >= tc.steps)
+        stop = exchange_episodes();
+    }
+    // ---- the finished episodes, in environment order, are logged --------------------------
+    for (const auto& [ret, length, success] : ended) log_episode(step, ret, length, success);
+    if (dp)
+      for (const auto& [at, ret, length, success] : exchanged) log_episode(static_cast<std::int64_t>(at), ret, length, success);
+    exchanged.clear();
     agent->observe({obs, actions, rewards, terminated, truncated, final_obs, next_obs});
     obs = next_obs;
     evaluated_now = crossed(tc.eval_every, before);
-    if (evaluated_now) run_eval(true);
+    if (evaluated_now && writer) run_eval(true);
     checkpointed_now = crossed(tc.checkpoint_every, before);
     if (checkpointed_now) checkpoint();
     if (elapsed() - last_report >= 0.5) {
       last_report = elapsed();
       report();
     }
+    if (stop && step < tc.steps) {
+      stopped = true;
+      break;
+    }
   }
   // ---- the end: a checkpoint and a final evaluation unless this step just had them. The
   //      off-schedule evaluation row comes after the checkpoint, so a resumed run drops it
   //      and its logs stay those of an uninterrupted run. -----------------------------------
+  //      A stopped run ends with its checkpoint only: the resumed run evaluates where it would have.
   if (step > step0) {
     if (!checkpointed_now) checkpoint();
-    if (!evaluated_now) run_eval(false);
-    eval_log.flush();
+    if (!evaluated_now && !stopped && writer) run_eval(false);
+    if (writer) eval_log.flush();
   }
   report();
-  return {step, episodes, wall_before + elapsed(), sps(), last_eval};
+  return {step, episodes, wall_before + elapsed(), sps(), last_eval, stopped};
 }
 
 }  // namespace docksim::agents

@@ -22,6 +22,23 @@
 // environment's current episode is replayed from its seeded reset with the recorded actions
 // (and its observation checked bit for bit), the agent's state is loaded. The continuation is
 // bit-identical to an uninterrupted run with the same build, except the wall-clock columns.
+//
+// Stop (TrainOptions::stop_requested, e.g. on SIGTERM): the loop ends after the current step
+// with a checkpoint, so a resumed run loses nothing and continues bit-identically.
+//
+// Data parallel (TrainOptions::parallel with K > 1 ranks, PPO only; as Spinning Up's MPI PPO):
+// rank r steps environments r·N .. r·N+N-1 (N = ppo.num_envs; their episode seeds are those of
+// environments of one process with K·N), the step counter and train.steps count the steps of
+// every rank, each rank collects ppo.n_steps / K steps per environment and takes
+// ppo.batch_size / K samples per minibatch (both must divide), gradients are averaged over the
+// ranks (ppo.h). At the end of every rollout the ranks merge their observation and return
+// statistics; then, before a checkpoint and at the end they exchange their finished episodes
+// and stop requests: the statistics, the episode counter and the logs are those of all K·N
+// environments, the same on every rank, and between those points the ranks do not
+// communicate. Rank 0 alone evaluates and writes config.json, the logs, the policies and
+// checkpoint.npz, which carries every other rank's own state (its environments' episodes,
+// rollout, random generator) as the array "mpi.rank.<r>"; a resume needs the same number of
+// ranks.
 #pragma once
 
 #include <cstdint>
@@ -63,7 +80,8 @@ nlohmann::json run_config_json(RunConfig c);
 // The configuration recorded in RUN_DIR/checkpoint.npz (LoadError if there is none).
 RunConfig read_run_config(const std::string& run_dir);
 
-std::unique_ptr<Agent> make_agent(const RunConfig& c, nn::Index obs_size, nn::Index action_size);
+// The agent of rank `rank` (data parallel): rank 0's random generator is the single process's.
+std::unique_ptr<Agent> make_agent(const RunConfig& c, nn::Index obs_size, nn::Index action_size, int rank = 0);
 
 struct EvalResult {
   std::int64_t step = 0;
@@ -88,6 +106,8 @@ struct TrainOptions {
   bool resume = false;
   std::string scenario_file, scenario_sha256;  // recorded in config.json and policy files
   std::function<void(const TrainProgress&)> on_progress;  // about twice a second, and at the end
+  std::function<bool()> stop_requested;  // polled every step: true ends the run with a checkpoint
+  DataParallel* parallel = nullptr;      // data-parallel ranks (PPO; see above); null: one process
 };
 
 struct TrainResult {
@@ -95,6 +115,7 @@ struct TrainResult {
   double wall_time_s = 0;   // of the whole run, resumed parts included
   double steps_per_s = 0;   // of this process
   EvalResult last_eval;
+  bool stopped = false;     // ended by stop_requested before train.steps (resume to continue)
 };
 
 TrainResult train(const RunConfig& config, const TrainOptions& options);

@@ -3,15 +3,24 @@
 // trainer.h) → --config FILE (YAML) → --set key=value ... → --algo/--steps/--seed.
 // With --resume the recorded configuration is the starting point instead of the defaults, and
 // only train.steps may end up different.
+// Under mpirun (PPO only): data-parallel training over the ranks (agents/trainer.h), rank 0
+// printing and writing. SIGINT/SIGTERM stop the run with a checkpoint (a second Ctrl-C quits at
+// once; SIGTERM again only repeats the request: Slurm and a sweep cell may both send it).
+#include <atomic>
+#include <csignal>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
 
+#include <unistd.h>
+
 #include <fmt/format.h>
 
 #include "commands.h"
 #include "docksim/error.h"
+#include "mpi/mpi_launch.h"
+#include "mpi_support.h"
 #include "docksim/scenario.h"
 #include "nn/allocator.h"
 #include "progress.h"
@@ -35,6 +44,19 @@ struct TrainOptions {
 };
 
 std::string fmt_rate(double x) { return x < 0 ? "-" : fmt::format("{:.0f}%", 100.0 * x); }
+
+// ---- stop on SIGINT / SIGTERM: the trainer finishes the step and writes a checkpoint --------
+// A second SIGINT (Ctrl-C again) ends the process at once. SIGTERM is a request from a manager
+// and may come twice at once (Slurm signals every process of a job, and the sweep cell that
+// started this one passes its own on): it stays a request, and SIGKILL is the way to force.
+std::atomic<bool> g_stop{false};
+int g_rank = 0;  // this process's MPI rank (only rank 0 prints)
+extern "C" void on_stop_signal(int sig) {
+  const bool first = !g_stop.exchange(true);
+  if (sig == SIGINT) std::signal(SIGINT, SIG_DFL);
+  static const char kMsg[] = "\nstop requested: writing a checkpoint (continue with --resume; Ctrl-C again to quit now)\n";
+  if (first && g_rank == 0) (void)!::write(2, kMsg, sizeof kMsg - 1);
+}
 
 int train(const TrainOptions& o) {
   agents::RunConfig cfg;
@@ -72,6 +94,19 @@ int train(const TrainOptions& o) {
   if (!o.resume && std::filesystem::exists(std::filesystem::path(run_dir()) / "checkpoint.npz"))
     throw std::invalid_argument(fmt::format("{} already holds a training run: continue it with --resume, or remove it "
                                             "or choose another --out to start afresh", run_dir()));
+  // ---- under mpirun: data-parallel PPO (checked here, before MPI starts) ---------------------
+  const int ranks = mpi::launched_size();
+  if (ranks > 1) {
+    if (cfg.algo != "ppo")
+      throw std::invalid_argument(fmt::format("--algo {}: data-parallel training over MPI ranks ({} here) is "
+                                              "implemented for PPO only; train {} without mpirun, or run its seeds "
+                                              "as a sweep (docksim sweep --executor mpi)", cfg.algo, ranks, cfg.algo));
+    if (cfg.ppo.n_steps % ranks != 0 || cfg.ppo.batch_size % ranks != 0)
+      throw std::invalid_argument(fmt::format("ppo.n_steps ({}) and ppo.batch_size ({}) must be divisible by the "
+                                              "number of MPI ranks ({})", cfg.ppo.n_steps, cfg.ppo.batch_size, ranks));
+  }
+  const std::unique_ptr<agents::DataParallel> world = data_parallel_world();  // null without mpirun
+  const bool rank0 = !world || world->rank() == 0;
   nn::tune_allocator();
   agents::TrainOptions t;
   t.make_env = agents::docking_env_factory(scenario);
@@ -84,6 +119,11 @@ int train(const TrainOptions& o) {
     t.scenario_file = !rel.empty() && *rel.begin() != ".." ? rel.string() : scenario->file;
   }
   t.scenario_sha256 = agents::sha256_file(scenario->file);
+  t.parallel = world.get();
+  t.stop_requested = [] { return g_stop.load(); };
+  g_rank = mpi::launched_rank();
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
   std::unique_ptr<Progress> progress;
   std::int64_t first = -1;
   t.on_progress = [&](const agents::TrainProgress& p) {
@@ -97,20 +137,37 @@ int train(const TrainOptions& o) {
                                  p.step, p.total, p.steps_per_s, p.episodes, p.recent_return,
                                  fmt_rate(p.recent_success), fmt_rate(p.eval_success)));
   };
-  std::printf("training %s on %s (%s), seed %lld, %lld steps -> %s\n", cfg.algo.c_str(), scenario->name.c_str(),
-              scenario->file.c_str(), static_cast<long long>(cfg.train.seed), static_cast<long long>(cfg.train.steps),
-              t.run_dir.c_str());
+  if (rank0)
+    std::printf("training %s on %s (%s), seed %lld, %lld steps%s -> %s\n", cfg.algo.c_str(), scenario->name.c_str(),
+                scenario->file.c_str(), static_cast<long long>(cfg.train.seed), static_cast<long long>(cfg.train.steps),
+                world ? fmt::format(" over {} MPI ranks", world->size()).c_str() : "", t.run_dir.c_str());
   std::fflush(stdout);
-  const agents::TrainResult r = agents::train(cfg, t);
+  agents::TrainResult r;
+  try {
+    r = agents::train(cfg, t);
+  } catch (const std::exception& e) {
+    if (!world) throw;
+    // One rank failed: the others would wait in a collective forever. Say why, end them all.
+    const bool bad_input = dynamic_cast<const LoadError*>(&e) || dynamic_cast<const std::invalid_argument*>(&e);
+    if (rank0 || !bad_input) std::fprintf(stderr, "error (rank %d of %d): %s\n", world->rank(), world->size(), e.what());
+    abort_world(*world, bad_input ? 2 : 1);
+  }
+  if (!rank0) return 0;
   const auto& e = r.last_eval;
-  std::printf("\n%lld steps, %lld episodes, %.1f s wall clock (%.0f steps/s in this process)\n",
-              static_cast<long long>(r.steps), static_cast<long long>(r.episodes), r.wall_time_s, r.steps_per_s);
+  std::printf("\n%lld steps, %lld episodes, %.1f s wall clock (%.0f steps/s %s)\n", static_cast<long long>(r.steps),
+              static_cast<long long>(r.episodes), r.wall_time_s, r.steps_per_s,
+              world ? "over all ranks" : "in this process");
   if (e.episodes > 0)
     std::printf("evaluation at step %lld: docked %d/%d (%.0f%%), mean steps to goal %.1f, return %.1f +- %.1f\n",
                 static_cast<long long>(e.step), e.docked, e.episodes, 100.0 * e.success_rate, e.mean_steps_to_goal,
                 e.mean_return, e.std_return);
   const auto abs = std::filesystem::absolute(t.run_dir).lexically_normal().string();
   std::printf("wrote %s/{policy.npz,checkpoint.npz,train_log.csv,eval_log.csv,config.json}\n", abs.c_str());
+  if (r.stopped) {
+    std::printf("stopped at step %lld of %lld: continue with --resume --out %s\n", static_cast<long long>(r.steps),
+                static_cast<long long>(cfg.train.steps), t.run_dir.c_str());
+    return 130;
+  }
   return 0;
 }
 

@@ -9,6 +9,7 @@
 
 #include "commands.h"
 #include "docksim/error.h"
+#include "mpi/mpi_launch.h"
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -43,10 +44,10 @@ int main(int argc, char** argv) {
     for (auto& [sub, action] : actions)
       if (sub->parsed()) return action();
   } catch (const docksim::LoadError& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
+    if (docksim::mpi::launched_rank() == 0) std::fprintf(stderr, "error: %s\n", e.what());  // once under mpirun
     return 2;
   } catch (const std::invalid_argument& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
+    if (docksim::mpi::launched_rank() == 0) std::fprintf(stderr, "error: %s\n", e.what());
     return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
