@@ -10,11 +10,17 @@ add_executable(docksim_cli
   docksim/cmd_report.cpp
   docksim/run_writer.cpp
   docksim/controllers.cpp
+  docksim/cmd_sweep.cpp
+  docksim/sweep_cell.cpp
+  docksim/sweep_pool.cpp
+  docksim/sweep_slurm.cpp
+  docksim/subprocess.cpp
   docksim/mpi_support.cpp
 )
 set_target_properties(docksim_cli PROPERTIES OUTPUT_NAME docksim)
 target_link_libraries(docksim_cli PRIVATE docksim docksim_control docksim_rl docksim_scene CLI11::CLI11 spdlog::spdlog fmt::fmt nlohmann_json::nlohmann_json)
 target_compile_definitions(docksim_cli PRIVATE DOCKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(docksim_cli PRIVATE docksim_sweep)
 if(DOCKSIM_MPI)
   target_link_libraries(docksim_cli PRIVATE docksim_mpi)
   target_compile_definitions(docksim_cli PRIVATE DOCKSIM_HAVE_MPI=1)

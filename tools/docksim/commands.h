@@ -18,5 +18,6 @@ Action add_eval(CLI::App& app);
 Action add_map(CLI::App& app);
 Action add_render(CLI::App& app);
 Action add_report(CLI::App& app);
+Action add_sweep(CLI::App& app);
 
 }  // namespace docksim::cli

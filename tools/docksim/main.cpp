@@ -34,6 +34,8 @@ int main(int argc, char** argv) {
   actions[render] = docksim::cli::add_render(*render);
   auto* report = app.add_subcommand("report", "Write a Markdown report of a run directory with its figures");
   actions[report] = docksim::cli::add_report(*report);
+  auto* sweep = app.add_subcommand("sweep", "Run a grid of training runs and evaluations (local, MPI or Slurm) and aggregate it");
+  actions[sweep] = docksim::cli::add_sweep(*sweep);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
