@@ -24,6 +24,7 @@ packages=(
   pybind11-dev python3-dev python3-pytest # the Python package (python/) and its tests (tests/python)
   python3-setuptools python3-wheel python3-venv python3-pip  # `pip install .` offline (README, "Python")
   openmpi-bin libopenmpi-dev           # MPI: docksim sweep --executor mpi, data-parallel PPO (README, "Sweeps")
+  slurm-wlm munge                      # Slurm: --executor slurm, and the one-node test cluster (tests/sweep)
   python3-scipy                        # tests/sweep/check_rliable.py: rliable's metrics recomputed with scipy
 )
 
