@@ -1,19 +1,22 @@
 #!/usr/bin/env bash
 # The paper's experiment under docksim's bore success test (docs/results.md):
 #   tools/paper_experiment.sh train [DOCKSIM]   train every run not yet finished (hours; two at a time)
-#   tools/paper_experiment.sh eval  [DOCKSIM]   evaluate every group (minutes)
+#   tools/paper_experiment.sh eval  [DOCKSIM]   evaluate every trained group (minutes; GROUPS_TO_EVAL="paper-2d/ppo ..." for some)
 #   /usr/bin/python3 tools/results_tables.py    the tables of docs/results.md
-# Runs go to results/paper-experiment/<scenario>/<algo>/seed_<s>; a run whose policy.npz exists
-# is finished and skipped. Every configuration key is at the default of configs/<algo>.yaml.
+# Runs go to results/paper-experiment/<scenario>/<algo>/seed_<s>; a finished run (its last
+# evaluation at the last step) is skipped, an interrupted one resumed from its checkpoint. Every configuration key is at the default of configs/<algo>.yaml.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 mode=${1:?train or eval}
 D=${2:-./build/tools/docksim}
 R=results/paper-experiment
 train_one() {  # scenario algo seed [steps]
-  local out=$R/$1/$2/seed_$3
-  [ -f "$out/policy.npz" ] && return 0
-  "$D" train "scenarios/$1.yaml" --algo "$2" --seed "$3" --steps "${4:-100000}" --set train.threads=1 --out "$out" > /dev/null
+  local out=$R/$1/$2/seed_$3 steps=${4:-100000} resume=()
+  # finished: the last periodic evaluation is at the last step (policy.npz alone is also written
+  # at checkpoints); interrupted: continue from its checkpoint, bit-identically
+  [ "$(tail -n 1 "$out/eval_log.csv" 2>/dev/null | cut -d, -f1)" = "$steps" ] && return 0
+  [ -f "$out/checkpoint.npz" ] && resume=(--resume)
+  "$D" train "scenarios/$1.yaml" --algo "$2" --seed "$3" --steps "$steps" --set train.threads=1 --out "$out" "${resume[@]}" > /dev/null
 }
 if [ "$mode" = train ]; then
   jobs=()
@@ -35,7 +38,8 @@ if [ "$mode" = train ]; then
   done
   wait
 elif [ "$mode" = eval ]; then
-  for g in paper-2d/ppo paper-2d/sac paper-2d/td3 paper-2d/td3_2e5 paper-2d-anderlini/sac; do
+  for g in ${GROUPS_TO_EVAL:-paper-2d/ppo paper-2d/sac paper-2d/td3 paper-2d/td3_2e5 paper-2d-anderlini/sac}; do
+    if ! ls "$R/$g"/seed_*/policy.npz > /dev/null 2>&1; then echo "$R/$g: not trained, skipped" >&2; continue; fi
     for p in last best; do
       "$D" eval "$R/$g" --policy $p > /dev/null                                # paper protocol
       "$D" eval "$R/$g" --policy $p --protocol full --episodes 100 > /dev/null # 100 starts, IQM + 95% CI

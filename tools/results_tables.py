@@ -10,7 +10,7 @@ for every policy, with the interquartile mean and its bootstrap interval over se
 --policy best the same as eval_best.json / eval_full_best.json. Success is the scenario's test:
 the nose in the station's bore. The second table splits the 100 episodes by where they start
 (nose x < 0: in front of the station's opening, else behind it), from each record's
-start_nose_m. Standard library only; a missing group is reported and skipped.
+start_nose_m; the third, where each episode ends, from its final_nose_m. Standard library only; a missing group is reported and skipped.
 """
 import csv
 import json
@@ -110,6 +110,7 @@ def main():
         print(f"| {label} | {len(ss) or len(runs)} | {eps} | {wall} | {per_seed_cells(paper)} | {steps} "
               f"| {per_seed_cells(full)} | {iqm[0]} | {iqm[1]} | {iqm[2]} | {outside:.2f} / {inside:.2f} |")
     side_table(root)
+    ends_table(root)
 
 
 def side_table(root):
@@ -128,6 +129,42 @@ def side_table(root):
                 cells.append((f"{len(docked)}/{len(eps)}",
                               num(sum(e["steps"] for e in docked) / len(docked)) if docked else "–"))
             print(f"| {label} | {r['label']} | {cells[0][0]} | {cells[1][0]} | {cells[0][1]} | {cells[1][1]} |")
+
+
+# Where an episode ends, from its last state (final_nose_m, reason, inside_capture), not from the
+# success flag. The paper-2d station: tube from x = -1.8 m (entrance) to 0 (back plate), outer
+# radius 0.19 m; "beside the station" is a nose alongside the tube or cone, outside the bore and
+# less than 1 m off the axis.
+ENDS = ["docked", "in the bore's entrance, not docked", "beside the station (< 1 m off the axis)", "behind the station",
+        "left the workspace", "elsewhere (time limit)"]
+
+
+def end_kind(e):
+    x, y = e["final_nose_m"][0], e["final_nose_m"][1]
+    if e["success"]:
+        return ENDS[0]
+    if e["reason"] == "left_workspace":
+        return ENDS[4]
+    if e.get("inside_capture"):
+        return ENDS[1]
+    if -1.8 <= x <= 0.05 and abs(y) < 1.0:
+        return ENDS[2]
+    if x > 0.05:
+        return ENDS[3]
+    return ENDS[5]
+
+
+def ends_table(root):
+    print("\n### How the 100 episodes end (from each episode's last state)\n")
+    print("| agent | seed | " + " | ".join(ENDS) + " |")
+    print("|---|---|" + "---|" * len(ENDS))
+    for label, rel, which in EXPERIMENT:
+        _, _, full = group_evals(root, rel, which)
+        if full is None:
+            continue
+        for r in full["runs"]:
+            kinds = [end_kind(e) for e in r["records"]]
+            print(f"| {label} | {r['label']} | " + " | ".join(str(kinds.count(k)) for k in ENDS) + " |")
 
 
 if __name__ == "__main__":
