@@ -149,6 +149,32 @@ check "interrupted cells resumed from their checkpoints" \
   "$([ "$(resumed "$out" paper-2d/ppo/toy/seed_0)" = 1 ] && [ "$(resumed "$out" paper-2d/td3/toy/seed_0)" = 1 ]; echo $?)"
 grep -q "resumed at" "$out/paper-2d/ppo/toy/seed_0/sweep.log"; check "train --resume in the cell's log" $?
 
+# ---- docksim train stopped by SIGTERM (as a sweep cell is): a checkpoint, exit 130, and the
+#      resumed run is the straight run bit for bit ------------------------------------------------
+targs=(train "$root/scenarios/paper-2d.yaml" --algo ppo --steps 20000 --set "ppo.hidden_sizes=[16]" --set ppo.n_steps=64
+       --set ppo.batch_size=32 --set train.threads=1 --set train.eval_every=5000 --set train.eval_episodes=1)
+"$bin" "${targs[@]}" --out "$tmp/t_straight" > /dev/null 2>&1
+"$bin" "${targs[@]}" --out "$tmp/t_stopped" > "$tmp/t1.txt" 2>&1 &
+pid=$!
+for _ in $(seq 300); do  # until it has trained a few hundred steps
+  [ "$(wc -l < "$tmp/t_stopped/train_log.csv" 2>/dev/null || echo 0)" -gt 3 ] && break
+  sleep 0.05
+done
+kill -TERM $pid
+wait $pid
+rc=$?
+check "SIGTERM: exit status 130 (got $rc)" "$([ $rc = 130 ]; echo $?)"
+grep -q "stopped at step" "$tmp/t1.txt"; check "SIGTERM: says where it stopped" $?
+stopped_at=$(sed -n 's/.*stopped at step \([0-9]*\).*/\1/p' "$tmp/t1.txt")
+check "SIGTERM: stopped before the end (step ${stopped_at:-?})" "$([ -n "$stopped_at" ] && [ "$stopped_at" -lt 20000 ]; echo $?)"
+"$bin" "${targs[@]}" --out "$tmp/t_stopped" --resume > /dev/null 2>&1
+check "resume after SIGTERM exit status" $?
+cmp -s "$tmp/t_straight/policy.npz" "$tmp/t_stopped/policy.npz"; check "stopped + resumed policy = straight policy" $?
+cmp -s "$tmp/t_straight/eval_log.csv" "$tmp/t_stopped/eval_log.csv"; check "stopped + resumed evaluations = straight" $?
+strip() { cut -d, -f1-5,8- "$1"; }  # without the wall-clock columns
+[ "$(strip "$tmp/t_straight/train_log.csv")" = "$(strip "$tmp/t_stopped/train_log.csv")" ]
+check "stopped + resumed train log = straight (but the wall clock)" $?
+
 # ---- two executors on one directory at once: every cell once -------------------------------------
 out=$tmp/c
 sweep_file "$out" 300 c
