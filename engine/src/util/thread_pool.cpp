@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <stdexcept>
+#include <thread>
 
 #include <fmt/format.h>
 
@@ -11,13 +12,15 @@ namespace {
 
 // A hand-over between threads through a condition variable costs tens of microseconds on a
 // virtual machine — more than a free-water environment step (about 12 us). So both sides first
-// spin on the atomic for up to kSpin, then sleep on the condition variable; a pool with nothing
-// to do sleeps after kSpin and costs nothing.
-constexpr auto kSpin = std::chrono::microseconds(200);
+// wait on the atomic: spinning for up to kSpin, then yielding the core (so that on a machine
+// with more runnable threads than cores the thread being waited for can run) up to kYield, and
+// only then sleep on the condition variable; a pool with nothing to do sleeps and costs nothing.
+constexpr auto kSpin = std::chrono::microseconds(20);
+constexpr auto kYield = std::chrono::microseconds(200);
 
 template <class Ready>
 bool spin_until(Ready ready) {
-  const auto until = std::chrono::steady_clock::now() + kSpin;
+  const auto start = std::chrono::steady_clock::now();
   while (true) {
     for (int k = 0; k < 64; ++k) {
       if (ready()) return true;
@@ -25,7 +28,9 @@ bool spin_until(Ready ready) {
       __builtin_ia32_pause();
 #endif
     }
-    if (std::chrono::steady_clock::now() > until) return false;
+    const auto waited = std::chrono::steady_clock::now() - start;
+    if (waited > kYield) return false;
+    if (waited > kSpin) std::this_thread::yield();
   }
 }
 
