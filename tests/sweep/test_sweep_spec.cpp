@@ -49,7 +49,7 @@ class SweepSpecTest : public ::testing::Test {
 
 TEST_F(SweepSpecTest, GridCellsAndCommandLines) {
   const SweepSpec s = load_sweep(write(R"(
-scenarios: [paper-2d, ../)" + fs::path(kShipped).lexically_relative(dir_).string() + R"(/pyramid-3d.yaml]
+scenarios: [paper-2d, )" + fs::path(kShipped).lexically_relative(dir_).string() + R"(/pyramid-3d.yaml]
 algorithms: [ppo, td3]
 configs:
   default: {}
