@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
+#include <set>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -29,12 +31,13 @@ double parse_double(const std::string& t, const std::string& where, const std::s
   errno = 0;
   const double v = std::strtod(t.c_str(), &end);
   if (t.empty() || *end != '\0' || errno == ERANGE) bad(where, key, fmt::format("not a number (got '{}')", t));
+  if (!std::isfinite(v)) bad(where, key, fmt::format("not a finite number (got '{}')", t));
   return v;
 }
 
 std::int64_t parse_int(const std::string& t, const std::string& where, const std::string& key) {
   const double v = parse_double(t, where, key);  // accepts 1e5
-  if (v != static_cast<double>(static_cast<std::int64_t>(v)))
+  if (std::fabs(v) > 9.0e15 || v != std::floor(v))  // beyond 2^53 a double is no longer every integer
     bad(where, key, fmt::format("not an integer (got '{}')", t));
   return static_cast<std::int64_t>(v);
 }
@@ -48,11 +51,20 @@ const ConfigField& find(const ConfigFields& fields, const std::string& key, cons
   bad(where, key, near.empty() ? "unknown key" : fmt::format("unknown key (did you mean '{}'?)", near));
 }
 
+void check_domain(const ConfigField& f, double v, const std::string& where) {
+  if (const std::string problem = domain_problem(f, v); !problem.empty()) bad(where, f.key, problem);
+}
+
 void flatten(const YAML::Node& n, const std::string& prefix, const ConfigFields& fields, const std::string& path,
              const std::vector<std::string>& ignore) {
+  std::set<std::string> seen;
   for (const auto& kv : n) {
     const std::string k = kv.first.as<std::string>();
     const std::string key = prefix.empty() ? k : prefix + "." + k;
+    if (!seen.insert(k).second) {
+      const YAML::Mark km = kv.first.Mark();
+      bad(fmt::format("{}:{}:{}", path, km.line + 1, km.column + 1), key, "given twice in this map");
+    }
     if (prefix.empty() && std::find(ignore.begin(), ignore.end(), k) != ignore.end()) continue;
     const YAML::Mark m = kv.second.Mark();
     const std::string where = fmt::format("{}:{}:{}", path, m.line + 1, m.column + 1);
@@ -70,6 +82,25 @@ void flatten(const YAML::Node& n, const std::string& prefix, const ConfigFields&
 
 }  // namespace
 
+std::string Domain::text() const {
+  const bool has_lo = std::isfinite(lo), has_hi = std::isfinite(hi);
+  if (has_lo && has_hi)
+    return fmt::format("in {}{}, {}{}", lo_open ? "(" : "[", lo, hi, hi_open ? ")" : "]");
+  if (has_lo) return fmt::format("{} {}", lo_open ? ">" : ">=", lo);
+  if (has_hi) return fmt::format("{} {}", hi_open ? "<" : "<=", hi);
+  return "a finite number";
+}
+
+Domain at_least(double lo) { return Domain{lo}; }
+Domain positive() { return Domain{0.0, std::numeric_limits<double>::infinity(), true}; }
+Domain between(double lo, double hi, bool lo_open, bool hi_open) { return Domain{lo, hi, lo_open, hi_open}; }
+
+std::string domain_problem(const ConfigField& f, double v) {
+  const Domain& d = f.domain;
+  const bool ok = std::isfinite(v) && (d.lo_open ? v > d.lo : v >= d.lo) && (d.hi_open ? v < d.hi : v <= d.hi);
+  return ok ? "" : fmt::format("out of range (got {}, expected {})", v, d.text());
+}
+
 void set_config(const ConfigFields& fields, const std::string& key, const std::string& raw, const std::string& where) {
   const ConfigField& f = find(fields, key, where);
   const std::string t = trim(raw);
@@ -77,9 +108,13 @@ void set_config(const ConfigFields& fields, const std::string& key, const std::s
       [&](auto* p) {
         using T = std::remove_pointer_t<decltype(p)>;
         if constexpr (std::is_same_v<T, double>) {
-          *p = parse_double(t, where, key);
+          const double v = parse_double(t, where, key);
+          check_domain(f, v, where);
+          *p = v;
         } else if constexpr (std::is_same_v<T, std::int64_t>) {
-          *p = parse_int(t, where, key);
+          const std::int64_t v = parse_int(t, where, key);
+          check_domain(f, static_cast<double>(v), where);
+          *p = v;
         } else if constexpr (std::is_same_v<T, bool>) {
           if (t == "true" || t == "1") *p = true;
           else if (t == "false" || t == "0") *p = false;
@@ -94,8 +129,11 @@ void set_config(const ConfigFields& fields, const std::string& key, const std::s
           std::stringstream ss(s.substr(1, s.size() - 2));
           for (std::string item; std::getline(ss, item, ',');)
             if (!trim(item).empty()) v.push_back(parse_int(trim(item), where, key));
+          if (v.size() > f.domain.max_items)
+            bad(where, key, fmt::format("too many items (got {}, at most {})", v.size(), f.domain.max_items));
           for (auto x : v)
             if (x < 1) bad(where, key, fmt::format("sizes must be >= 1 (got {})", x));
+            else check_domain(f, static_cast<double>(x), where);
           *p = v;
         }
       },
@@ -140,7 +178,17 @@ nlohmann::json config_to_json(const ConfigFields& fields) {
 void config_from_json(const ConfigFields& fields, const nlohmann::json& j, const std::string& where) {
   for (const auto& f : fields) {
     if (!j.contains(f.key)) bad(where, f.key, "missing from the recorded configuration");
-    std::visit([&](auto* p) { *p = j.at(f.key).get<std::remove_pointer_t<decltype(p)>>(); }, f.value);
+    std::visit(
+        [&](auto* p) {
+          using T = std::remove_pointer_t<decltype(p)>;
+          *p = j.at(f.key).get<T>();
+          if constexpr (std::is_same_v<T, double> || std::is_same_v<T, std::int64_t>) {
+            check_domain(f, static_cast<double>(*p), where);
+          } else if constexpr (std::is_same_v<T, std::vector<std::int64_t>>) {
+            for (auto x : *p) check_domain(f, static_cast<double>(x), where);
+          }
+        },
+        f.value);
   }
 }
 

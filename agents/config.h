@@ -2,10 +2,13 @@
 // is listed once as a ConfigField (dotted key, pointer, one-line doc), which gives YAML files
 // (nested maps flattened to dotted keys: `td3: {lr: 3e-4}` is td3.lr), command-line overrides
 // (--set td3.lr=3e-4), the JSON a run records, and `docksim train --print-config`.
-// Unknown keys and bad values are LoadErrors with the file position and a "did you mean".
+// Unknown keys and bad values are LoadErrors with the file position and a "did you mean"; every
+// number is checked against its field's Domain where it is set (a file, --set, a recorded
+// config.json), non-finite numbers always refused, and a YAML key given twice is refused.
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <variant>
 #include <vector>
@@ -14,10 +17,24 @@
 
 namespace docksim::agents {
 
+// The values a number may take: [lo, hi], either end open or infinite. For a list of integers
+// (hidden_sizes) the domain applies to every element and max_items caps its length.
+struct Domain {
+  double lo = -std::numeric_limits<double>::infinity();
+  double hi = std::numeric_limits<double>::infinity();
+  bool lo_open = false, hi_open = false;
+  std::size_t max_items = 64;
+  std::string text() const;  // "> 0", ">= 1", "in (0, 1]", ...
+};
+Domain at_least(double lo);                          // [lo, inf)
+Domain positive();                                   // (0, inf)
+Domain between(double lo, double hi, bool lo_open = false, bool hi_open = false);
+
 struct ConfigField {
   std::string key;
   std::variant<double*, std::int64_t*, bool*, std::string*, std::vector<std::int64_t>*> value;
   std::string doc;
+  Domain domain = {};  // numbers only; the default: any finite value
 };
 using ConfigFields = std::vector<ConfigField>;
 
@@ -33,6 +50,9 @@ std::string yaml_top_level(const std::string& path, const std::string& key);
 
 nlohmann::json config_to_json(const ConfigFields& fields);   // flat {key: value}
 void config_from_json(const ConfigFields& fields, const nlohmann::json& j, const std::string& where);
+// The problem with a number for a field ("" when it is in the field's domain), for checks of
+// values set in code.
+std::string domain_problem(const ConfigField& f, double v);
 // "key = value  # doc" lines.
 std::string config_text(const ConfigFields& fields);
 

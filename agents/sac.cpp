@@ -22,22 +22,22 @@ namespace docksim::agents {
 
 ConfigFields sac_fields(SacConfig& c, const std::string& p) {
   return {
-      {p + "hidden_sizes", &c.hidden_sizes, "hidden layers of the policy and both critics (paper)"},
+      {p + "hidden_sizes", &c.hidden_sizes, "hidden layers of the policy and both critics (paper)", between(1, 65536)},
       {p + "activation", &c.activation, "hidden activation: relu or tanh (paper: relu)"},
-      {p + "learning_rate", &c.learning_rate, "Adam step size: policy, critics, temperature (SB3)"},
-      {p + "buffer_size", &c.buffer_size, "replay capacity in transitions (SB3)"},
-      {p + "batch_size", &c.batch_size, "minibatch size (SB3)"},
-      {p + "learning_starts", &c.learning_starts, "steps of uniform random actions before learning"},
-      {p + "tau", &c.tau, "Polyak factor of the target critics (SB3)"},
-      {p + "gamma", &c.gamma, "discount factor (SB3)"},
-      {p + "train_freq", &c.train_freq, "environment steps between updates (SB3)"},
-      {p + "gradient_steps", &c.gradient_steps, "gradient steps per update (SB3)"},
-      {p + "target_update_interval", &c.target_update_interval, "updates between target updates (SB3)"},
+      {p + "learning_rate", &c.learning_rate, "Adam step size: policy, critics, temperature (SB3)", between(0, 1, true)},
+      {p + "buffer_size", &c.buffer_size, "replay capacity in transitions (SB3)", between(1, 1e8)},
+      {p + "batch_size", &c.batch_size, "minibatch size (SB3)", between(1, 1e6)},
+      {p + "learning_starts", &c.learning_starts, "steps of uniform random actions before learning", at_least(0)},
+      {p + "tau", &c.tau, "Polyak factor of the target critics (SB3)", between(0, 1, true)},
+      {p + "gamma", &c.gamma, "discount factor (SB3)", between(0, 1, true)},
+      {p + "train_freq", &c.train_freq, "environment steps between updates (SB3)", between(1, 1e6)},
+      {p + "gradient_steps", &c.gradient_steps, "gradient steps per update (SB3)", between(1, 1e6)},
+      {p + "target_update_interval", &c.target_update_interval, "updates between target updates (SB3)", between(1, 1e6)},
       {p + "auto_entropy", &c.auto_entropy, "learn the temperature alpha (SB3 ent_coef auto)"},
-      {p + "ent_coef", &c.ent_coef, "initial alpha if learned (SB3: 1.0), else the fixed alpha"},
+      {p + "ent_coef", &c.ent_coef, "initial alpha if learned (SB3: 1.0), else the fixed alpha", positive()},
       {p + "target_entropy_per_action", &c.target_entropy_per_action, "target entropy / dim A (SB3: -1)"},
       {p + "normalize_obs", &c.normalize_obs, "running mean/std observation normalisation"},
-      {p + "reward_scale", &c.reward_scale, "rewards are multiplied by this in the TD target"},
+      {p + "reward_scale", &c.reward_scale, "rewards are multiplied by this in the TD target", positive()},
   };
 }
 

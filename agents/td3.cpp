@@ -20,22 +20,22 @@ namespace docksim::agents {
 
 ConfigFields td3_fields(Td3Config& c, const std::string& p) {
   return {
-      {p + "hidden_sizes", &c.hidden_sizes, "hidden layers of the actor and both critics (paper)"},
+      {p + "hidden_sizes", &c.hidden_sizes, "hidden layers of the actor and both critics (paper)", between(1, 65536)},
       {p + "activation", &c.activation, "hidden activation: relu or tanh (paper: relu)"},
-      {p + "learning_rate", &c.learning_rate, "Adam step size, actor and critics (SB3, Spinning Up)"},
-      {p + "buffer_size", &c.buffer_size, "replay capacity in transitions (SB3, Spinning Up)"},
-      {p + "batch_size", &c.batch_size, "minibatch size (Spinning Up, SB2; SB3 256)"},
-      {p + "learning_starts", &c.learning_starts, "steps of uniform random actions before learning"},
-      {p + "tau", &c.tau, "Polyak factor of the target networks (SB3)"},
-      {p + "gamma", &c.gamma, "discount factor (SB3)"},
-      {p + "exploration_noise", &c.exploration_noise, "std of the Gaussian action noise (paper)"},
-      {p + "target_noise", &c.target_noise, "std of the target policy smoothing noise (SB3)"},
-      {p + "target_noise_clip", &c.target_noise_clip, "target noise clipped to +-this (SB3)"},
-      {p + "policy_delay", &c.policy_delay, "critic updates per actor and target update (SB3)"},
-      {p + "train_freq", &c.train_freq, "environment steps between updates (SB3)"},
-      {p + "gradient_steps", &c.gradient_steps, "gradient steps per update (SB3)"},
+      {p + "learning_rate", &c.learning_rate, "Adam step size, actor and critics (SB3, Spinning Up)", between(0, 1, true)},
+      {p + "buffer_size", &c.buffer_size, "replay capacity in transitions (SB3, Spinning Up)", between(1, 1e8)},
+      {p + "batch_size", &c.batch_size, "minibatch size (Spinning Up, SB2; SB3 256)", between(1, 1e6)},
+      {p + "learning_starts", &c.learning_starts, "steps of uniform random actions before learning", at_least(0)},
+      {p + "tau", &c.tau, "Polyak factor of the target networks (SB3)", between(0, 1, true)},
+      {p + "gamma", &c.gamma, "discount factor (SB3)", between(0, 1, true)},
+      {p + "exploration_noise", &c.exploration_noise, "std of the Gaussian action noise (paper)", at_least(0)},
+      {p + "target_noise", &c.target_noise, "std of the target policy smoothing noise (SB3)", at_least(0)},
+      {p + "target_noise_clip", &c.target_noise_clip, "target noise clipped to +-this (SB3)", at_least(0)},
+      {p + "policy_delay", &c.policy_delay, "critic updates per actor and target update (SB3)", between(1, 1e6)},
+      {p + "train_freq", &c.train_freq, "environment steps between updates (SB3)", between(1, 1e6)},
+      {p + "gradient_steps", &c.gradient_steps, "gradient steps per update (SB3)", between(1, 1e6)},
       {p + "normalize_obs", &c.normalize_obs, "running mean/std observation normalisation"},
-      {p + "reward_scale", &c.reward_scale, "rewards are multiplied by this in the TD target"},
+      {p + "reward_scale", &c.reward_scale, "rewards are multiplied by this in the TD target", positive()},
   };
 }
 

@@ -23,18 +23,53 @@ namespace fs = std::filesystem;
 ConfigFields run_fields(RunConfig& c) {
   TrainerConfig& t = c.train;
   ConfigFields f = {
-      {"train.steps", &t.steps, "environment steps in total (paper: 1e5)"},
-      {"train.seed", &t.seed, "the run's seed"},
-      {"train.eval_every", &t.eval_every, "steps between deterministic evaluations (0: end only)"},
-      {"train.eval_episodes", &t.eval_episodes, "episodes per evaluation (paper: 10)"},
-      {"train.checkpoint_every", &t.checkpoint_every, "steps between checkpoints (0: end only)"},
-      {"train.recent_episodes", &t.recent_episodes, "episodes in the progress line's averages"},
-      {"train.threads", &t.threads, "worker threads (environments in parallel, twin critics side by side); results do not depend on it"},
+      {"train.steps", &t.steps, "environment steps in total (paper: 1e5)", between(1, 1e10)},
+      {"train.seed", &t.seed, "the run's seed", between(0, 9.0e15)},
+      {"train.eval_every", &t.eval_every, "steps between deterministic evaluations (0: end only)", at_least(0)},
+      {"train.eval_episodes", &t.eval_episodes, "episodes per evaluation (paper: 10)", between(1, 1e6)},
+      {"train.checkpoint_every", &t.checkpoint_every, "steps between checkpoints (0: end only)", at_least(0)},
+      {"train.recent_episodes", &t.recent_episodes, "episodes in the progress line's averages", between(1, 1e6)},
+      {"train.threads", &t.threads, "worker threads (environments in parallel, twin critics side by side); results do not depend on it", between(1, 256)},
   };
   for (auto& x : td3_fields(c.td3)) f.push_back(x);
   for (auto& x : sac_fields(c.sac)) f.push_back(x);
   for (auto& x : ppo_fields(c.ppo)) f.push_back(x);
   return f;
+}
+
+void check_run_config(const RunConfig& cfg) {
+  RunConfig c = cfg;
+  const auto fail = [](const std::string& key, const std::string& problem) {
+    throw std::invalid_argument(fmt::format("{}: {}", key, problem));
+  };
+  for (const ConfigField& f : run_fields(c))  // values set in code (Python, tests) as well as parsed ones
+    std::visit(
+        [&](auto* p) {
+          using T = std::remove_pointer_t<decltype(p)>;
+          if constexpr (std::is_same_v<T, double> || std::is_same_v<T, std::int64_t>) {
+            if (const std::string problem = domain_problem(f, static_cast<double>(*p)); !problem.empty()) fail(f.key, problem);
+          } else if constexpr (std::is_same_v<T, std::vector<std::int64_t>>) {
+            if (p->size() > f.domain.max_items)
+              fail(f.key, fmt::format("too many items (got {}, at most {})", p->size(), f.domain.max_items));
+            for (auto x : *p)
+              if (const std::string problem = domain_problem(f, static_cast<double>(x)); !problem.empty()) fail(f.key, problem);
+          }
+        },
+        f.value);
+  for (const auto& [key, name] : {std::pair{"td3.activation", &c.td3.activation}, {"sac.activation", &c.sac.activation},
+                                  {"ppo.activation", &c.ppo.activation}})
+    if (*name != "relu" && *name != "tanh") fail(key, fmt::format("unknown activation (got '{}', expected relu or tanh)", *name));
+  // Cross-field limits of the algorithm that runs.
+  const auto batch_le_buffer = [&](const char* algo, std::int64_t batch, std::int64_t buffer) {
+    if (batch > buffer)
+      fail(fmt::format("{}.batch_size", algo), fmt::format("larger than the replay buffer (got {}, expected <= {}.buffer_size = {})",
+                                                           batch, algo, buffer));
+  };
+  if (c.algo == "td3") batch_le_buffer("td3", c.td3.batch_size, c.td3.buffer_size);
+  if (c.algo == "sac") batch_le_buffer("sac", c.sac.batch_size, c.sac.buffer_size);
+  if (c.algo == "ppo" && c.ppo.batch_size > c.ppo.n_steps * c.ppo.num_envs)
+    fail("ppo.batch_size", fmt::format("larger than a rollout (got {}, expected <= ppo.n_steps x ppo.num_envs = {})",
+                                       c.ppo.batch_size, c.ppo.n_steps * c.ppo.num_envs));
 }
 
 nlohmann::json run_config_json(RunConfig c) {
@@ -123,8 +158,7 @@ TrainResult train(const RunConfig& cfg, const TrainOptions& o) {
   const auto t0 = Clock::now();
   const TrainerConfig& tc = cfg.train;
   const auto seed = static_cast<std::uint64_t>(tc.seed);
-  if (tc.steps < 1 || tc.eval_episodes < 1 || tc.eval_every < 0 || tc.checkpoint_every < 0 || tc.threads < 1)
-    throw std::invalid_argument("train.steps, train.eval_episodes and train.threads must be >= 1, *_every >= 0");
+  check_run_config(cfg);
   // ---- data parallel: K ranks, this one is `rank`; rank 0 alone writes (see trainer.h) ------
   DataParallel* dp = o.parallel && o.parallel->size() > 1 ? o.parallel : nullptr;
   const int K = dp ? dp->size() : 1, rank = dp ? dp->rank() : 0;

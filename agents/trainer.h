@@ -76,6 +76,10 @@ struct RunConfig {
 };
 // Every key: train.*, td3.*, sac.*, ppo.* ("algo" is separate).
 ConfigFields run_fields(RunConfig& c);
+// Every key in its domain (agents/config.h), the activations known, and the cross-field limits of
+// the chosen algorithm (batch <= replay buffer; PPO batch <= rollout); std::invalid_argument
+// "key: problem (got X, expected Y)". train() calls it before it writes anything.
+void check_run_config(const RunConfig& c);
 nlohmann::json run_config_json(RunConfig c);
 // The configuration recorded in RUN_DIR/checkpoint.npz (LoadError if there is none).
 RunConfig read_run_config(const std::string& run_dir);

@@ -5,8 +5,12 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -115,6 +119,45 @@ TEST(RlCli, BadInputExitsWith2) {
   EXPECT_EQ(run("train --steps 10 --resume --out " + (dir / "none"), dir), 2);
   EXPECT_NE(read_text(dir / "err.txt").find("no checkpoint to resume from"), std::string::npos) << read_text(dir / "err.txt");
   EXPECT_EQ(run("eval " + (dir / "nothing"), dir), 2);
+}
+
+// Hyperparameters that cannot work are refused with the key, the value and the domain, exit 2,
+// before anything is written (they used to crash — a zero policy delay or train frequency is a
+// division by zero — or to train and fail later with internal messages).
+TEST(RlCli, HyperparametersOutsideTheirDomainAreRefusedBeforeAnythingIsWritten) {
+  TempDir dir("domains");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"--algo td3 --set td3.policy_delay=0", "td3.policy_delay: out of range (got 0, expected in [1, 1000000])"},
+      {"--algo td3 --set td3.train_freq=0", "td3.train_freq"},
+      {"--algo ppo --set ppo.n_steps=0", "ppo.n_steps"},
+      {"--algo td3 --set td3.batch_size=-4", "td3.batch_size: out of range (got -4"},
+      {"--algo sac --set sac.learning_rate=nan", "sac.learning_rate: not a finite number"},
+      {"--algo sac --set sac.learning_rate=-1e-3", "sac.learning_rate"},
+      {"--algo ppo --set ppo.gamma=1.5", "ppo.gamma: out of range (got 1.5, expected in (0, 1])"},
+      {"--algo ppo --set ppo.n_epochs=0", "ppo.n_epochs"},
+      {"--algo ppo --set ppo.num_envs=0", "ppo.num_envs"},
+      {"--algo sac --set sac.ent_coef=0", "sac.ent_coef"},
+      {"--algo td3 --set td3.buffer_size=100 --set td3.batch_size=256", "td3.batch_size: larger than the replay buffer"},
+      {"--algo ppo --set ppo.n_steps=16 --set ppo.batch_size=64", "ppo.batch_size: larger than a rollout"},
+      {"--algo td3 --set td3.activation=gelu", "td3.activation: unknown activation"},
+      {"--algo td3 --steps 0", "train.steps"},
+      {"--algo td3 --set train.threads=0", "train.threads"},
+      {"--algo td3 --set td3.hidden_sizes=[0]", "td3.hidden_sizes"},
+  };
+  for (const auto& [args, message] : cases) {
+    const std::string out = dir / "run";
+    EXPECT_EQ(run("train " + kSource + "/scenarios/paper-2d.yaml " + args + " --out " + out, dir), 2) << args;
+    EXPECT_NE(read_text(dir / "err.txt").find(message), std::string::npos) << args << "\n" << read_text(dir / "err.txt");
+    EXPECT_FALSE(std::filesystem::exists(out)) << args << ": wrote " << out;
+  }
+  // A key given twice in a config file names the second place.
+  const std::string cfg = dir / "twice.yaml";
+  std::FILE* f = std::fopen(cfg.c_str(), "w");
+  std::fputs("td3:\n  batch_size: 64\n  batch_size: 128\n", f);
+  std::fclose(f);
+  EXPECT_EQ(run("train --algo td3 --config " + cfg + " --print-config", dir), 2);
+  EXPECT_NE(read_text(dir / "err.txt").find("twice.yaml:3:3: td3.batch_size: given twice"), std::string::npos)
+      << read_text(dir / "err.txt");
 }
 
 }  // namespace

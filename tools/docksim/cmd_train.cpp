@@ -83,6 +83,7 @@ int train(const TrainOptions& o) {
   if (o.seed) cfg.train.seed = *o.seed;
   if (cfg.algo != "td3" && cfg.algo != "sac" && cfg.algo != "ppo")
     throw std::invalid_argument(fmt::format("--algo: unknown algorithm '{}' (expected td3, sac or ppo)", cfg.algo));
+  agents::check_run_config(cfg);  // domains and cross-field limits, before anything is written
   if (o.print_config) {
     std::printf("algo = %s\n%s", cfg.algo.c_str(), agents::config_text(fields).c_str());
     return 0;
