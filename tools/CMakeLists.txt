@@ -16,6 +16,7 @@ add_executable(docksim_cli
   docksim/sweep_slurm.cpp
   docksim/subprocess.cpp
   docksim/mpi_support.cpp
+  docksim/option_checks.cpp
 )
 set_target_properties(docksim_cli PROPERTIES OUTPUT_NAME docksim)
 target_link_libraries(docksim_cli PRIVATE docksim docksim_control docksim_rl docksim_scene CLI11::CLI11 spdlog::spdlog fmt::fmt nlohmann_json::nlohmann_json)

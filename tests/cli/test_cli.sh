@@ -40,6 +40,17 @@ expect_error "non-numeric command" "nan.csv:3:1: surge: expected a finite number
 printf 'surge,lat_rear\n0.5\n' > "$tmp/cols.csv"
 expect_error "wrong column count" "cols.csv:2:1: wrong number of columns (got 1, expected 2 as in the header)" \
   "$bin" simulate "$veh" --actions "$tmp/cols.csv" --out "$tmp/never.csv"
+# numeric options, every command: no negative seed wrapping to 2^64 - 1, no NaN or infinity
+expect_error "negative --seed" "--seed: must not be negative (got -1)" \
+  "$bin" run "$root/scenarios/paper-2d.yaml" --seed -1 --episodes 1 --out "$tmp/never_run"
+expect_error "NaN --start" "--start: must be a finite number (got nan)" \
+  "$bin" simulate "$veh" --actions "$tmp/range.csv" --start 0,nan,2,0,0,0 --out "$tmp/never.csv"
+expect_error "infinite --current" "--current: must be a finite number (got inf)" \
+  "$bin" simulate "$veh" --actions "$tmp/range.csv" --current inf,0,0 --out "$tmp/never.csv"
+expect_error "negative train --seed" "train.seed: out of range (got -3" \
+  "$bin" train "$root/scenarios/paper-2d.yaml" --seed -3 --out "$tmp/never_train"
+[ ! -e "$tmp/never_run" ] && [ ! -e "$tmp/never.csv" ] && [ ! -e "$tmp/never_train" ]
+check "bad numeric options write nothing" $?
 expect_error "missing actions file" "no_such.csv: cannot open file" \
   "$bin" simulate "$veh" --actions "$tmp/no_such.csv" --out "$tmp/never.csv"
 expect_error "missing vehicle file" "nope.yaml: cannot open file" \

@@ -10,6 +10,7 @@
 #include "commands.h"
 #include "docksim/error.h"
 #include "mpi/mpi_launch.h"
+#include "option_checks.h"
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -36,6 +37,7 @@ int main(int argc, char** argv) {
   actions[report] = docksim::cli::add_report(*report);
   auto* sweep = app.add_subcommand("sweep", "Run a grid of training runs and evaluations (local, MPI or Slurm) and aggregate it");
   actions[sweep] = docksim::cli::add_sweep(*sweep);
+  docksim::cli::check_numeric_options(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
