@@ -1,6 +1,8 @@
 // Scenario files: the shipped ones load; every kind of bad input gives its one clear message.
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
 #include <filesystem>
 #include <fstream>
 
@@ -86,6 +88,25 @@ TEST(ScenarioErrors, UnknownKeysSuggestTheClosest) {
   EXPECT_HAS(e, "bad.yaml:3:1: sed: unknown key (did you mean 'seed'?)");
   e = error_of(scenario_yaml("  workspace: {x: [-9, 9], y: [-9, 9]}\n  spawn: {type: band, yaw_nois: 0.1}\n"));
   EXPECT_HAS(e, "task.spawn.yaw_nois: unknown key (did you mean 'yaw_noise'?)");
+}
+
+TEST(ScenarioErrors, AKeyGivenTwiceIsRefusedAtItsSecondPlace) {
+  // yaml-cpp keeps both entries and a lookup returns the first: the second used to be ignored.
+  std::string e = error_of(replace(scenario_yaml(), "seed: 3", "seed: 3\nseed: 4"));
+  EXPECT_HAS(e, "bad.yaml:4:1: seed: given twice in this map (first at line 3); remove one");
+  e = error_of(scenario_yaml() + "current: {type: none, type: constant}\n");
+  EXPECT_HAS(e, "current.type: given twice in this map");
+}
+
+TEST(ScenarioErrors, AliasesThatExpandBeyondTheLimitAreRefused) {
+  // 12 levels of 10 aliases each: 10^12 nodes once expanded, a few hundred bytes of text.
+  std::string bomb = "x0: &a0 [1, 1, 1, 1, 1, 1, 1, 1, 1, 1]\n";
+  for (int k = 1; k <= 12; ++k) {
+    bomb += fmt::format("x{}: &a{} [", k, k);
+    for (int j = 0; j < 10; ++j) bomb += fmt::format("{}*a{}", j ? ", " : "", k - 1);
+    bomb += "]\n";
+  }
+  EXPECT_HAS(error_of(scenario_yaml() + bomb), "more than 1000000 YAML nodes once aliases are expanded (the limit)");
 }
 
 TEST(ScenarioErrors, WrongTypes) {

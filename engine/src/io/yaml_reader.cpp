@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -26,6 +27,31 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
     std::swap(prev, cur);
   }
   return prev[b.size()];
+}
+
+// Every map of the document: a key given twice is refused at its second place (yaml-cpp keeps
+// both and a lookup returns the first: the second was silently ignored). The walk also bounds the
+// document's size after alias expansion (an alias repeated many times multiplies it).
+constexpr std::size_t kMaxNodes = 1000000;
+
+void check_tree(const YAML::Node& n, const std::string& file, const std::string& path, std::size_t& visited) {
+  if (++visited > kMaxNodes)
+    throw LoadError({file, n.Mark().line + 1, n.Mark().column + 1}, path,
+                    fmt::format("too large: more than {} YAML nodes once aliases are expanded (the limit)", kMaxNodes));
+  if (n.IsMap()) {
+    std::map<std::string, int> first_line;
+    for (const auto& kv : n) {
+      const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string("?");
+      const YAML::Mark m = kv.first.Mark();
+      const auto [it, fresh] = first_line.emplace(key, m.line + 1);
+      if (!fresh)
+        throw LoadError({file, m.line + 1, m.column + 1}, join_key(path, key),
+                        fmt::format("given twice in this map (first at line {}); remove one", it->second));
+      check_tree(kv.second, file, join_key(path, key), visited);
+    }
+  } else if (n.IsSequence()) {
+    for (std::size_t i = 0; i < n.size(); ++i) check_tree(n[i], file, fmt::format("{}[{}]", path, i), visited);
+  }
 }
 
 const char* kind_of(const YAML::Node& n) {
@@ -70,6 +96,8 @@ YamlNode YamlNode::load_string(const std::string& text, const std::string& prete
       throw LoadError({pretend_file, 1, 1}, "", "file is empty (expected a YAML map)");
     YamlNode n(root, pretend_file, "");
     n.expect_map();
+    std::size_t visited = 0;
+    check_tree(root, pretend_file, "", visited);
     return n;
   } catch (const YAML::Exception& e) {
     throw LoadError({pretend_file, e.mark.line + 1, e.mark.column + 1}, "",
