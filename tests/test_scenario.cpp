@@ -98,6 +98,13 @@ TEST(ScenarioErrors, AKeyGivenTwiceIsRefusedAtItsSecondPlace) {
   EXPECT_HAS(e, "current.type: given twice in this map");
 }
 
+TEST(ScenarioErrors, KeysTheCurrentsTypeIgnoresAreRefused) {
+  EXPECT_HAS(error_of(scenario_yaml() + "current: {type: none, velocity: [0.3, 0, 0]}\n"),
+             "current.velocity: not used by a current of type none (remove it, or use type: constant)");
+  EXPECT_HAS(error_of(scenario_yaml() + "current: {type: constant, velocity: [0.3, 0, 0], speed: {mean: 1}}\n"),
+             "current.speed: not used by a current of type constant");
+}
+
 TEST(ScenarioErrors, AliasesThatExpandBeyondTheLimitAreRefused) {
   // 12 levels of 10 aliases each: 10^12 nodes once expanded, a few hundred bytes of text.
   std::string bomb = "x0: &a0 [1, 1, 1, 1, 1, 1, 1, 1, 1, 1]\n";

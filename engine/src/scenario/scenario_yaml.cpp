@@ -78,6 +78,16 @@ CurrentDef read_current(const YamlNode& n) {
   n.check_keys({"type", "velocity", "speed", "horizontal_angle", "vertical_angle"});
   CurrentDef c;
   const std::string type = n["type"].as_string();
+  // A key of another type is refused, not ignored (a velocity under type: none did nothing).
+  const std::vector<std::pair<std::string, std::vector<std::string>>> keys_of = {
+      {"none", {}}, {"constant", {"velocity"}}, {"gauss_markov", {"speed", "horizontal_angle", "vertical_angle"}}};
+  for (const auto& [t, keys] : keys_of) {
+    if (t != type) continue;
+    for (const char* k : {"velocity", "speed", "horizontal_angle", "vertical_angle"})
+      if (n.has(k) && std::find(keys.begin(), keys.end(), k) == keys.end())
+        n[k].fail(fmt::format("not used by a current of type {} (remove it{})", type,
+                              std::string(k) == "velocity" ? ", or use type: constant" : ", or use type: gauss_markov"));
+  }
   if (type == "none") {
     c.type = CurrentType::kNone;
   } else if (type == "constant") {
