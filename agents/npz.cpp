@@ -13,6 +13,7 @@
 
 #include <fmt/format.h>
 
+#include "docksim/csv_io.h"
 #include "docksim/error.h"
 
 namespace docksim::agents {
@@ -155,20 +156,9 @@ std::vector<double> NpyArray::as_f64() const { return values<double>(*this, DTyp
 std::vector<std::int64_t> NpyArray::as_i64() const { return values<std::int64_t>(*this, DType::kI64); }
 
 void write_file_atomic(const std::string& path, std::span<const std::uint8_t> bytes) {
-  const std::string tmp = fmt::format("{}.tmp.{}", path, ::getpid());
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    f.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-    f.flush();
-    if (!f) {
-      std::error_code ec;
-      std::filesystem::remove(tmp, ec);
-      throw std::runtime_error(fmt::format("cannot write {}", tmp));
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw std::runtime_error(fmt::format("cannot rename {} to {}: {}", tmp, path, ec.message()));
+  AtomicFile f(path);  // a temporary unique to this writer, fsync, rename (docksim/csv_io.h)
+  f.out().write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  f.commit();
 }
 
 // ---- zip, stored ----------------------------------------------------------------------------

@@ -24,6 +24,7 @@ add_executable(docksim_tests
   test_env.cpp
   test_vec_env.cpp
   test_thread_pool.cpp
+  test_atomic_file.cpp
 )
 target_compile_definitions(docksim_tests PRIVATE
   DOCKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DOCKSIM_CLI="$<TARGET_FILE:docksim_cli>")

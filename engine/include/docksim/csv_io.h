@@ -22,6 +22,10 @@ CsvTable read_numeric_csv(const std::string& path);
 
 // A file written through a temporary name and renamed into place by commit().
 // Without commit() (e.g. an exception) the temporary is removed and `path` is untouched.
+// The temporary's name is unique to the process and the object (unique_temp_name), so two
+// writers of the same path never share one; commit() flushes the data to the disk (fsync)
+// before the rename, so a crash leaves the old file or the new one, never a torn one. Errors
+// name the path and the system's reason ("No space left on device").
 class AtomicFile {
  public:
   explicit AtomicFile(std::string path);
@@ -36,6 +40,11 @@ class AtomicFile {
   std::ofstream out_;
   bool committed_ = false;
 };
+
+// "<path>.tmp.<pid>.<n>": a temporary name no other process or writer of this process uses.
+std::string unique_temp_name(const std::string& path);
+// fsync of a closed file's data (throws std::runtime_error with the system's reason).
+void sync_file(const std::string& path);
 
 // Shortest text that reads back to the same double ("%.17g" trimmed by std::to_chars).
 std::string format_double(double v);

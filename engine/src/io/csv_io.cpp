@@ -1,10 +1,16 @@
 #include "docksim/csv_io.h"
 
+#include <atomic>
+#include <cerrno>
 #include <charconv>
+#include <cstring>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
+
+#include <fcntl.h>
+#include <unistd.h>
 
 #include <fmt/format.h>
 
@@ -71,12 +77,27 @@ CsvTable read_numeric_csv(const std::string& path) {
   return t;
 }
 
-AtomicFile::AtomicFile(std::string path) : path_(std::move(path)), tmp_(path_ + ".tmp") {
+std::string unique_temp_name(const std::string& path) {
+  static std::atomic<unsigned long> counter{0};
+  return fmt::format("{}.tmp.{}.{}", path, static_cast<long>(::getpid()), counter.fetch_add(1));
+}
+
+void sync_file(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw std::runtime_error(fmt::format("cannot open {} to flush it: {}", path, std::strerror(errno)));
+  const int rc = ::fsync(fd), err = errno;
+  ::close(fd);
+  if (rc != 0) throw std::runtime_error(fmt::format("cannot flush {} to the disk: {}", path, std::strerror(err)));
+}
+
+AtomicFile::AtomicFile(std::string path) : path_(std::move(path)), tmp_(unique_temp_name(path_)) {
   const auto parent = std::filesystem::path(path_).parent_path();
   std::error_code ec;
   if (!parent.empty()) std::filesystem::create_directories(parent, ec);
+  if (std::filesystem::is_directory(path_, ec)) throw std::runtime_error(fmt::format("cannot write {}: it is a directory", path_));
+  errno = 0;
   out_.open(tmp_, std::ios::binary | std::ios::trunc);
-  if (!out_) throw std::runtime_error(fmt::format("cannot write {}", tmp_));
+  if (!out_) throw std::runtime_error(fmt::format("cannot write {}: {}", path_, errno ? std::strerror(errno) : "open failed"));
 }
 
 AtomicFile::~AtomicFile() {
@@ -88,13 +109,28 @@ AtomicFile::~AtomicFile() {
 }
 
 void AtomicFile::commit() {
+  errno = 0;
   out_.flush();
   const bool ok = static_cast<bool>(out_);
+  const int err = errno;
   out_.close();
-  if (!ok) throw std::runtime_error(fmt::format("writing {} failed", tmp_));
   std::error_code ec;
+  if (!ok || !out_) {
+    std::filesystem::remove(tmp_, ec);
+    throw std::runtime_error(fmt::format("writing {} failed: {}", path_, err ? std::strerror(err) : "write error"));
+  }
+  try {
+    sync_file(tmp_);
+  } catch (...) {
+    std::filesystem::remove(tmp_, ec);
+    throw;
+  }
   std::filesystem::rename(tmp_, path_, ec);
-  if (ec) throw std::runtime_error(fmt::format("cannot rename {} to {}: {}", tmp_, path_, ec.message()));
+  if (ec) {
+    std::error_code ignored;
+    std::filesystem::remove(tmp_, ignored);
+    throw std::runtime_error(fmt::format("cannot rename {} to {}: {}", tmp_, path_, ec.message()));
+  }
   committed_ = true;
 }
 

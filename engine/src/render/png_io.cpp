@@ -1,9 +1,13 @@
 // docksim render — PNG files through libpng's simplified API (png_image), which reports errors
 // in png_image::message instead of longjmp, so no setjmp crosses C++ frames.
 #include <png.h>
+#include <fcntl.h>
 #include <unistd.h>
 
+#include <atomic>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -22,14 +26,27 @@ void write_png(const Image& image, const std::string& path) {
   png.width = png_uint_32(image.width);
   png.height = png_uint_32(image.height);
   png.format = PNG_FORMAT_RGBA;
-  const std::string tmp = path + ".tmp" + std::to_string(::getpid());
+  // A temporary unique to this process and call (two writers of one path never share it; the
+  // renderer sits below libdocksim, so not docksim/csv_io.h's unique_temp_name), flushed to the
+  // disk before the rename.
+  static std::atomic<unsigned long> counter{0};
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter.fetch_add(1));
   if (!png_image_write_to_file(&png, tmp.c_str(), 0, image.rgba.data(), 0, nullptr)) {
     std::remove(tmp.c_str());
     throw std::runtime_error("write_png: " + path + ": " + png.message);
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+  const int fd = ::open(tmp.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0 || ::fsync(fd) != 0) {
+    const std::string reason = std::strerror(errno);
+    if (fd >= 0) ::close(fd);
     std::remove(tmp.c_str());
-    throw std::runtime_error("write_png: " + path + ": cannot rename the temporary file over it");
+    throw std::runtime_error("write_png: " + path + ": cannot flush it to the disk: " + reason);
+  }
+  ::close(fd);
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const std::string reason = std::strerror(errno);
+    std::remove(tmp.c_str());
+    throw std::runtime_error("write_png: " + path + ": cannot rename the temporary file over it: " + reason);
   }
 }
 
