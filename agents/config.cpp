@@ -51,8 +51,13 @@ const ConfigField& find(const ConfigFields& fields, const std::string& key, cons
   bad(where, key, near.empty() ? "unknown key" : fmt::format("unknown key (did you mean '{}'?)", near));
 }
 
-void check_domain(const ConfigField& f, double v, const std::string& where) {
-  if (const std::string problem = domain_problem(f, v); !problem.empty()) bad(where, f.key, problem);
+std::string number_problem(const Domain& d, double v) {
+  const bool ok = std::isfinite(v) && (d.lo_open ? v > d.lo : v >= d.lo) && (d.hi_open ? v < d.hi : v <= d.hi);
+  return ok ? "" : fmt::format("out of range (got {}, expected {})", v, d.text());
+}
+
+void check_value(const ConfigField& f, const std::string& where) {
+  if (const std::string problem = value_problem(f); !problem.empty()) bad(where, f.key, problem);
 }
 
 void flatten(const YAML::Node& n, const std::string& prefix, const ConfigFields& fields, const std::string& path,
@@ -95,10 +100,23 @@ Domain at_least(double lo) { return Domain{lo}; }
 Domain positive() { return Domain{0.0, std::numeric_limits<double>::infinity(), true}; }
 Domain between(double lo, double hi, bool lo_open, bool hi_open) { return Domain{lo, hi, lo_open, hi_open}; }
 
-std::string domain_problem(const ConfigField& f, double v) {
-  const Domain& d = f.domain;
-  const bool ok = std::isfinite(v) && (d.lo_open ? v > d.lo : v >= d.lo) && (d.hi_open ? v < d.hi : v <= d.hi);
-  return ok ? "" : fmt::format("out of range (got {}, expected {})", v, d.text());
+std::string value_problem(const ConfigField& f) {
+  return std::visit(
+      [&](auto* p) -> std::string {
+        using T = std::remove_pointer_t<decltype(p)>;
+        if constexpr (std::is_same_v<T, double> || std::is_same_v<T, std::int64_t>) {
+          return number_problem(f.domain, static_cast<double>(*p));
+        } else if constexpr (std::is_same_v<T, std::vector<std::int64_t>>) {
+          if (p->size() > f.domain.max_items)
+            return fmt::format("too many items (got {}, at most {})", p->size(), f.domain.max_items);
+          for (auto x : *p)
+            if (std::string problem = number_problem(f.domain, static_cast<double>(x)); !problem.empty()) return problem;
+          return "";
+        } else {
+          return "";  // booleans and strings have no domain
+        }
+      },
+      f.value);
 }
 
 void set_config(const ConfigFields& fields, const std::string& key, const std::string& raw, const std::string& where) {
@@ -108,13 +126,9 @@ void set_config(const ConfigFields& fields, const std::string& key, const std::s
       [&](auto* p) {
         using T = std::remove_pointer_t<decltype(p)>;
         if constexpr (std::is_same_v<T, double>) {
-          const double v = parse_double(t, where, key);
-          check_domain(f, v, where);
-          *p = v;
+          *p = parse_double(t, where, key);
         } else if constexpr (std::is_same_v<T, std::int64_t>) {
-          const std::int64_t v = parse_int(t, where, key);
-          check_domain(f, static_cast<double>(v), where);
-          *p = v;
+          *p = parse_int(t, where, key);
         } else if constexpr (std::is_same_v<T, bool>) {
           if (t == "true" || t == "1") *p = true;
           else if (t == "false" || t == "0") *p = false;
@@ -129,15 +143,13 @@ void set_config(const ConfigFields& fields, const std::string& key, const std::s
           std::stringstream ss(s.substr(1, s.size() - 2));
           for (std::string item; std::getline(ss, item, ',');)
             if (!trim(item).empty()) v.push_back(parse_int(trim(item), where, key));
-          if (v.size() > f.domain.max_items)
-            bad(where, key, fmt::format("too many items (got {}, at most {})", v.size(), f.domain.max_items));
           for (auto x : v)
             if (x < 1) bad(where, key, fmt::format("sizes must be >= 1 (got {})", x));
-            else check_domain(f, static_cast<double>(x), where);
           *p = v;
         }
       },
       f.value);
+  check_value(f, where);  // the field's domain (a failed set leaves the run unstarted: the error ends it)
 }
 
 void apply_assignment(const ConfigFields& fields, const std::string& a) {
@@ -178,17 +190,8 @@ nlohmann::json config_to_json(const ConfigFields& fields) {
 void config_from_json(const ConfigFields& fields, const nlohmann::json& j, const std::string& where) {
   for (const auto& f : fields) {
     if (!j.contains(f.key)) bad(where, f.key, "missing from the recorded configuration");
-    std::visit(
-        [&](auto* p) {
-          using T = std::remove_pointer_t<decltype(p)>;
-          *p = j.at(f.key).get<T>();
-          if constexpr (std::is_same_v<T, double> || std::is_same_v<T, std::int64_t>) {
-            check_domain(f, static_cast<double>(*p), where);
-          } else if constexpr (std::is_same_v<T, std::vector<std::int64_t>>) {
-            for (auto x : *p) check_domain(f, static_cast<double>(x), where);
-          }
-        },
-        f.value);
+    std::visit([&](auto* p) { *p = j.at(f.key).get<std::remove_pointer_t<decltype(p)>>(); }, f.value);
+    check_value(f, where);
   }
 }
 

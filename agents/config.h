@@ -50,9 +50,9 @@ std::string yaml_top_level(const std::string& path, const std::string& key);
 
 nlohmann::json config_to_json(const ConfigFields& fields);   // flat {key: value}
 void config_from_json(const ConfigFields& fields, const nlohmann::json& j, const std::string& where);
-// The problem with a number for a field ("" when it is in the field's domain), for checks of
-// values set in code.
-std::string domain_problem(const ConfigField& f, double v);
+// The problem with a field's current value ("" when it is in the field's domain: a number, or
+// every item and the length of a list), for values parsed and values set in code alike.
+std::string value_problem(const ConfigField& f);
 // "key = value  # doc" lines.
 std::string config_text(const ConfigFields& fields);
 

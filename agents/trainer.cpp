@@ -43,19 +43,7 @@ void check_run_config(const RunConfig& cfg) {
     throw std::invalid_argument(fmt::format("{}: {}", key, problem));
   };
   for (const ConfigField& f : run_fields(c))  // values set in code (Python, tests) as well as parsed ones
-    std::visit(
-        [&](auto* p) {
-          using T = std::remove_pointer_t<decltype(p)>;
-          if constexpr (std::is_same_v<T, double> || std::is_same_v<T, std::int64_t>) {
-            if (const std::string problem = domain_problem(f, static_cast<double>(*p)); !problem.empty()) fail(f.key, problem);
-          } else if constexpr (std::is_same_v<T, std::vector<std::int64_t>>) {
-            if (p->size() > f.domain.max_items)
-              fail(f.key, fmt::format("too many items (got {}, at most {})", p->size(), f.domain.max_items));
-            for (auto x : *p)
-              if (const std::string problem = domain_problem(f, static_cast<double>(x)); !problem.empty()) fail(f.key, problem);
-          }
-        },
-        f.value);
+    if (const std::string problem = value_problem(f); !problem.empty()) fail(f.key, problem);
   for (const auto& [key, name] : {std::pair{"td3.activation", &c.td3.activation}, {"sac.activation", &c.sac.activation},
                                   {"ppo.activation", &c.ppo.activation}})
     if (*name != "relu" && *name != "tanh") fail(key, fmt::format("unknown activation (got '{}', expected relu or tanh)", *name));
