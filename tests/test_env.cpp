@@ -208,3 +208,52 @@ TEST(Env, BaselineThroughTheApiMatchesDocksimRun) {
     EXPECT_EQ(j["per_episode"][k]["return"].get<double>(), recs[k].ret);
   }
 }
+
+namespace {
+
+std::shared_ptr<const ScenarioDef> shaped(const std::string& name, double weight) {
+  ScenarioDef s = load_scenario(test::source_path("scenarios/" + name + ".yaml"));
+  s.task.reward.shaping.type = ShapingType::kDockingAxis;
+  s.task.reward.shaping.weight = weight;
+  return std::make_shared<const ScenarioDef>(std::move(s));
+}
+
+double phi_of_obs(const StepResult& r, double weight, bool six) {  // Phi from the observed nose position
+  const double rho = six ? std::hypot(r.obs[1], r.obs[2]) : std::fabs(r.obs[1]);
+  return -weight * std::atan2(rho, -static_cast<double>(r.obs[0]));
+}
+
+}  // namespace
+
+// Potential-based shaping telescopes: over an episode the discounted shaping terms sum to
+// gamma^T Phi(s_T) - Phi(s_0), and to -Phi(s_0) when the episode ends in a terminal state (here
+// docked), whatever the actions; the other terms are the unshaped reward's, bit for bit.
+TEST(Env, ShapingTelescopesAndLeavesTheOtherTermsAlone) {
+  for (const char* name : {"paper-2d", "pyramid-3d"}) {
+    const bool six = std::string(name) == "pyramid-3d";
+    const double W = 200.0, gamma = 0.99;
+    for (bool docked : {true, false}) {
+      DockingEnv env(shaped(name, W)), plain(shipped(name));
+      agents::BaselineController c(env);
+      StepResult r = env.reset(5), q = plain.reset(5);
+      const double phi0 = phi_of_obs(r, W, six);
+      double sum = 0.0, discount = 1.0;
+      const std::vector<double> zero(env.action_space().size(), 0.0);
+      while (!r.terminated && !r.truncated) {
+        const std::vector<double> a = docked ? c.act(r.obs) : zero;
+        r = env.step(a);
+        q = plain.step(a);
+        ASSERT_EQ(r.info.reward_terms.back().name, "r_shaping");
+        sum += discount * r.info.reward_terms.back().value;
+        discount *= gamma;
+        ASSERT_EQ(r.info.reward_terms.size(), q.info.reward_terms.size() + 1);
+        for (std::size_t i = 0; i < q.info.reward_terms.size(); ++i)
+          EXPECT_EQ(r.info.reward_terms[i].value, q.info.reward_terms[i].value) << name << " step " << r.info.steps;
+        EXPECT_NEAR(r.reward, q.reward + r.info.reward_terms.back().value, 1e-9 * (1 + std::fabs(q.reward)));
+      }
+      ASSERT_EQ(r.info.success, docked) << name;
+      const double expect = (r.terminated ? 0.0 : discount * phi_of_obs(r, W, six)) - phi0;
+      EXPECT_NEAR(sum, expect, 1e-4 * W) << name << (docked ? " docked" : " time limit");  // obs are float32
+    }
+  }
+}

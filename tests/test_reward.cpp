@@ -167,3 +167,55 @@ TEST(RewardAnderlini, StepDockedAndViolation) {
   in.left_workspace = true;
   EXPECT_EQ(reward(def, in, terms), -20000.0);
 }
+
+// The docking-axis potential at hand-computed points: -weight * the angle off the axis seen from the goal.
+TEST(Shaping, DockingAxisPotentialAtHandComputedPoints) {
+  ShapingDef s;
+  EXPECT_EQ(shaping_potential(s, Vec3(-1, 1, 0), Mode::kPlanar), 0.0) << "no shaping, no potential";
+  s.type = ShapingType::kDockingAxis;
+  s.weight = 100.0;
+  EXPECT_DOUBLE_EQ(shaping_potential(s, Vec3(-5, 0, 0), Mode::kPlanar), 0.0);                 // on the axis
+  EXPECT_DOUBLE_EQ(shaping_potential(s, Vec3(-1, 1, 0), Mode::kPlanar), -25.0 * M_PI);        // 45 deg
+  EXPECT_DOUBLE_EQ(shaping_potential(s, Vec3(-1, -1, 7), Mode::kPlanar), -25.0 * M_PI);       // z ignored in 2D
+  EXPECT_DOUBLE_EQ(shaping_potential(s, Vec3(0, 0.3, 0), Mode::kPlanar), -50.0 * M_PI);       // level with the goal
+  EXPECT_DOUBLE_EQ(shaping_potential(s, Vec3(2, 1e-12, 0), Mode::kPlanar), -100.0 * std::atan2(1e-12, -2.0));
+  EXPECT_NEAR(shaping_potential(s, Vec3(2, 0, 0), Mode::kPlanar), -100.0 * M_PI, 1e-12);     // behind
+  EXPECT_DOUBLE_EQ(shaping_potential(s, Vec3(-4, 0, 3), Mode::kSixDof), -100.0 * std::atan2(3.0, 4.0));
+  EXPECT_DOUBLE_EQ(shaping_potential(s, Vec3(-4, 3, 0), Mode::kSixDof), -100.0 * std::atan2(3.0, 4.0));
+  // F = gamma Phi' - Phi, Phi' = 0 at a terminal state.
+  EXPECT_DOUBLE_EQ(shaping_reward(s, -10.0, -4.0, false), 0.99 * -4.0 + 10.0);
+  EXPECT_DOUBLE_EQ(shaping_reward(s, -10.0, -4.0, true), 10.0);
+}
+
+TEST(Shaping, IsOneMoreTermOfEveryRewardType) {
+  for (RewardType t : {RewardType::kContinuous, RewardType::kAnderlini, RewardType::kDistance})
+    for (Mode m : {Mode::kPlanar, Mode::kSixDof}) {
+      RewardDef def;
+      def.type = t;
+      const auto plain = reward_term_names(def, m);
+      def.shaping.type = ShapingType::kDockingAxis;
+      def.shaping.weight = 10;
+      const auto shaped = reward_term_names(def, m);
+      ASSERT_EQ(shaped.size(), plain.size() + 1);
+      EXPECT_EQ(shaped.back(), "r_shaping");
+      Case c;
+      c.nose = Vec3(-2, 0.5, 0.1);
+      c.mode = m;
+      if (m == Mode::kSixDof) c.n = {0, 0, 0, 0, 0};
+      def.shaping.type = ShapingType::kNone;
+      const double r0 = eval(def, c);
+      def.shaping.type = ShapingType::kDockingAxis;
+      DockingDef d;
+      RewardInputs in;
+      in.nose_rel_S = c.nose;
+      in.n_norm = c.n;
+      std::vector<double> thrust(c.n.size(), 0.0);
+      in.thrust = thrust;
+      in.inside_region = in_docking_region(d, c.nose, m);
+      in.mode = m;
+      in.shaping = -3.25;
+      auto terms = reward_terms(def, m);
+      EXPECT_DOUBLE_EQ(reward(def, in, terms), r0 - 3.25) << to_string(t);
+      EXPECT_EQ(terms.back().value, -3.25);
+    }
+}

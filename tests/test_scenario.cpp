@@ -189,3 +189,20 @@ TEST(ScenarioErrors, UnknownThrusterInActuated) {
   EXPECT_HAS(error_of(scenario_yaml("  workspace: {x: [-9, 9], y: [-9, 9]}\n  actuated: [surge, lat_rearr]\n")),
              "task.actuated[1]: unknown thruster (got 'lat_rearr', did you mean 'lat_rear'?");
 }
+
+TEST(ScenarioErrors, RewardShaping) {
+  const std::string ws = "  workspace: {x: [-9, 9], y: [-9, 9], z: [-3, 3]}\n";
+  auto with = [&](const std::string& shaping) { return error_of(scenario_yaml(ws + "  reward: {shaping: " + shaping + "}\n")); };
+  EXPECT_EQ(with("{type: docking_axis, weight: 50}"), "no error");
+  EXPECT_EQ(with("{type: none}"), "no error");
+  EXPECT_HAS(with("{type: docking_axes, weight: 50}"),
+             "task.reward.shaping.type: unknown shaping (got 'docking_axes', expected docking_axis or none)");
+  EXPECT_HAS(with("{type: docking_axis}"), "task.reward.shaping: docking_axis shaping needs a weight");
+  EXPECT_HAS(with("{weight: 0}"), "task.reward.shaping.weight: out of range (got 0, expected a value in (0, inf])");
+  EXPECT_HAS(with("{weight: 5, gamma: 1.5}"), "task.reward.shaping.gamma: out of range (got 1.5, expected a value in (0, 1])");
+  EXPECT_HAS(with("{weight: 5, gama: 0.9}"), "task.reward.shaping.gama");
+  const ScenarioDef s = test::scenario_from_yaml("ok.yaml", scenario_yaml(ws + "  reward: {shaping: {weight: 50, gamma: 0.98}}\n"));
+  EXPECT_EQ(s.task.reward.shaping.type, ShapingType::kDockingAxis);
+  EXPECT_EQ(s.task.reward.shaping.weight, 50.0);
+  EXPECT_EQ(s.task.reward.shaping.gamma, 0.98);
+}

@@ -15,6 +15,8 @@
 //           + 500/max(q^2, .01) + 500/max(r^2, .01),  e_u = u - 0.5;   out of the workspace: -20000
 // distance (the paper's first experiment): R = -w_distance d; success adds goal, leaving the
 //   workspace gives violation.
+// shaping (task.h ShapingDef, any type): the term r_shaping = in.shaping, computed by the
+//   environment with shaping_reward(); present in the terms only when shaping is on.
 // n_i are the actuated thrusters' rotor speeds normalised by max_rpm, at the end of the step.
 #pragma once
 
@@ -37,6 +39,7 @@ struct RewardInputs {
   bool success = false;
   bool left_workspace = false;
   Mode mode = Mode::kPlanar;
+  double shaping = 0.0;            // the shaping term of this step (shaping_reward())
 };
 
 struct RewardTerm {
@@ -55,5 +58,12 @@ std::vector<RewardTerm> reward_terms(const RewardDef& def, Mode mode);
 double reward(const RewardDef& def, const RewardInputs& in, std::vector<RewardTerm>& terms);
 
 const char* to_string(RewardType t);
+const char* to_string(ShapingType t);
+
+// The shaping potential Phi of a nose position (relative to the goal, station frame); 0 without shaping.
+double shaping_potential(const ShapingDef& def, const Vec3& nose_rel_S, Mode mode);
+
+// F = gamma Phi(s') - Phi(s), with Phi(s') = 0 if s' is terminal.
+double shaping_reward(const ShapingDef& def, double phi, double phi_next, bool terminal);
 
 }  // namespace docksim

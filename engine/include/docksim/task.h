@@ -29,8 +29,25 @@ struct SpawnDef {
 enum class RewardType { kContinuous, kAnderlini, kDistance };
 
 // Reward weights (task issue; defaults = the paper's final code, facts.md).
+// Potential-based shaping added to any reward (Ng, Harada & Russell 1999): F = gamma Phi(s') - Phi(s),
+// Phi(s') = 0 when s' ends the episode (docked, left the workspace, collision); at the time limit
+// Phi(s') is kept (the agent bootstraps there). Over any episode that ends in a terminal state
+// the discounted shaping sums to -Phi(s_0), whatever the policy: the optimal policy of the
+// discounted task is unchanged when gamma is the agent's discount factor.
+//   docking_axis: Phi = -weight * alpha, alpha in [0, pi] the angle at the goal between the docking
+//   axis out of the mouth (-x_S) and the nose (atan2(rho, -x), rho = |y| in 2D, |(y, z)| in 6 DOF):
+//   0 on the axis in front of the station, pi/2 level with the goal (beside the tube), pi behind it.
+enum class ShapingType { kNone, kDockingAxis };
+
+struct ShapingDef {
+  ShapingType type = ShapingType::kNone;
+  double weight = 0.0;  // per radian
+  double gamma = 0.99;  // must equal the agent's discount factor for the invariance
+};
+
 struct RewardDef {
   RewardType type = RewardType::kContinuous;
+  ShapingDef shaping;
   double w_distance_outside = 30.0;   // w_d outside the region
   double w_distance_inside = 5.0;     // w_d inside the region
   std::vector<double> w_thrust = {2.0, 5.0, 5.0};  // per action, on |n_i| (normalised rpm)

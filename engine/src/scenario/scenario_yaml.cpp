@@ -225,9 +225,22 @@ StationDef read_station(const YamlNode& n, const fs::path& dir) {
   return s;
 }
 
+ShapingDef read_shaping(const YamlNode& n) {
+  n.check_keys({"type", "weight", "gamma"});
+  ShapingDef s;
+  const std::string type = n.get_string("type", "docking_axis");
+  if (type == "none") return s;
+  if (type != "docking_axis") n["type"].fail(fmt::format("unknown shaping (got '{}', expected docking_axis or none)", type));
+  s.type = ShapingType::kDockingAxis;
+  if (!n.has("weight")) n.fail("docking_axis shaping needs a weight (per radian of the nose's angle off the docking axis, e.g. 100)");
+  s.weight = n["weight"].as_double(0, kInf, /*lo_open=*/true);
+  if (n.has("gamma")) s.gamma = n["gamma"].as_double(0, 1, /*lo_open=*/true);  // the agent's discount factor
+  return s;
+}
+
 RewardDef read_reward(const YamlNode& n) {
   n.check_keys({"type", "w_distance_outside", "w_distance_inside", "w_thrust", "w_y", "w_yaw", "w_z", "w_pitch",
-                "goal", "violation", "w_distance"});
+                "goal", "violation", "w_distance", "shaping"});
   RewardDef r;
   const std::string type = n.get_string("type", "continuous");
   if (type == "continuous") r.type = RewardType::kContinuous;
@@ -251,6 +264,7 @@ RewardDef read_reward(const YamlNode& n) {
   }
   if (auto x = n.find("goal")) r.goal = x->as_double();
   if (auto x = n.find("violation")) r.violation = x->as_double();
+  if (auto x = n.find("shaping")) r.shaping = read_shaping(*x);
   return r;
 }
 

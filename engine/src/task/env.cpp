@@ -154,6 +154,7 @@ StepResult DockingEnv::step(std::span<const double> action) {
                                               act_space_.names[i], action[i]));
     commands_[actuated_[i]] = std::clamp(action[i], -1.0, 1.0);
   }
+  const double phi = shaping_potential(scenario_->task.reward.shaping, nose_rel_S(), model_->sim.mode);
   sim_->step(state_, commands_);
   accumulate(info_.contact, state_, *classifier_);
 
@@ -200,6 +201,7 @@ StepResult DockingEnv::step(std::span<const double> action) {
   in.success = success && !diverged;
   in.left_workspace = left && !success && !diverged;
   in.mode = mode;
+  in.shaping = shaping_reward(t.reward.shaping, phi, shaping_potential(t.reward.shaping, rel, mode), terminated);
   const double r = diverged ? 0.0 : reward(t.reward, in, info_.reward_terms);
   if (diverged)
     for (auto& term : info_.reward_terms) term.value = 0.0;

@@ -17,7 +17,28 @@ const char* to_string(RewardType t) {
   return "?";
 }
 
-std::vector<std::string> reward_term_names(const RewardDef& def, Mode mode) {
+const char* to_string(ShapingType t) {
+  switch (t) {
+    case ShapingType::kNone: return "none";
+    case ShapingType::kDockingAxis: return "docking_axis";
+  }
+  return "?";
+}
+
+double shaping_potential(const ShapingDef& def, const Vec3& r, Mode mode) {
+  if (def.type == ShapingType::kNone) return 0.0;
+  const double rho = mode == Mode::kSixDof ? std::hypot(r.y(), r.z()) : std::fabs(r.y());
+  return -def.weight * std::atan2(rho, -r.x());
+}
+
+double shaping_reward(const ShapingDef& def, double phi, double phi_next, bool terminal) {
+  if (def.type == ShapingType::kNone) return 0.0;
+  return def.gamma * (terminal ? 0.0 : phi_next) - phi;
+}
+
+namespace {
+
+std::vector<std::string> base_term_names(const RewardDef& def, Mode mode) {
   switch (def.type) {
     case RewardType::kContinuous:
       if (mode == Mode::kSixDof) return {"r_distance", "r_thrust", "r_align_y", "r_align_yaw", "r_align_z", "r_align_pitch", "r_goal", "r_violation"};
@@ -30,16 +51,15 @@ std::vector<std::string> reward_term_names(const RewardDef& def, Mode mode) {
   return {};
 }
 
-namespace {
-
 double distance(const RewardInputs& in) {
   const Vec3& r = in.nose_rel_S;
   return in.mode == Mode::kSixDof ? r.norm() : std::hypot(r.x(), r.y());
 }
 
-// Writes the term values in reward_term_names() order and returns their sum.
+// Writes the term values in reward_term_names() order (the shaping term, if any, follows them)
+// and returns their sum.
 double finish(std::vector<RewardTerm>& terms, std::initializer_list<double> values) {
-  DOCKSIM_DEMAND(terms.size() == values.size());
+  DOCKSIM_DEMAND(terms.size() >= values.size());
   double sum = 0.0;
   std::size_t i = 0;
   for (double v : values) {
@@ -49,7 +69,15 @@ double finish(std::vector<RewardTerm>& terms, std::initializer_list<double> valu
   return sum;
 }
 
+double base_reward(const RewardDef& def, const RewardInputs& in, std::vector<RewardTerm>& terms);
+
 }  // namespace
+
+std::vector<std::string> reward_term_names(const RewardDef& def, Mode mode) {
+  std::vector<std::string> names = base_term_names(def, mode);
+  if (def.shaping.type != ShapingType::kNone) names.push_back("r_shaping");
+  return names;
+}
 
 std::vector<RewardTerm> reward_terms(const RewardDef& def, Mode mode) {
   std::vector<RewardTerm> terms;
@@ -58,6 +86,16 @@ std::vector<RewardTerm> reward_terms(const RewardDef& def, Mode mode) {
 }
 
 double reward(const RewardDef& def, const RewardInputs& in, std::vector<RewardTerm>& terms) {
+  const double base = base_reward(def, in, terms);
+  if (def.shaping.type == ShapingType::kNone) return base;
+  DOCKSIM_DEMAND(!terms.empty() && terms.back().name == "r_shaping");
+  terms.back().value = in.shaping;
+  return base + in.shaping;
+}
+
+namespace {
+
+double base_reward(const RewardDef& def, const RewardInputs& in, std::vector<RewardTerm>& terms) {
   const Vec3& r = in.nose_rel_S;
   const bool six = in.mode == Mode::kSixDof;
   const double yaw = wrap_angle(in.yaw);
@@ -101,5 +139,7 @@ double reward(const RewardDef& def, const RewardInputs& in, std::vector<RewardTe
   }
   return 0.0;
 }
+
+}  // namespace
 
 }  // namespace docksim
