@@ -73,7 +73,11 @@ int validate(const std::string& path) {
               t.workspace_max_S.x(), t.workspace_min_S.y(), t.workspace_max_S.y(),
               s->sim.mode == Mode::kSixDof ? fmt::format(", z [{:g}, {:g}]", t.workspace_min_S.z(), t.workspace_max_S.z()).c_str() : "");
   std::printf("  spawn         %s\n", spawn_name(t.spawn.type));
-  std::printf("  reward        %s\n", to_string(t.reward.type));
+  std::printf("  reward        %s", to_string(t.reward.type));
+  if (t.reward.shaping.type != ShapingType::kNone)
+    std::printf(" + %s shaping (weight %g per rad, gamma %g)", to_string(t.reward.shaping.type), t.reward.shaping.weight,
+                t.reward.shaping.gamma);
+  std::printf("\n");
   std::printf("  outputs       %s\n", s->outputs.dir.c_str());
   for (const auto& w : s->warnings) std::printf("  warning       %s\n", w.c_str());
   return 0;
