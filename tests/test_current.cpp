@@ -112,3 +112,37 @@ TEST(Current, VelocityFromSpeedAndAngles) {
   EXPECT_NEAR(v.y(), 0.4, 1e-15);
   EXPECT_NEAR(v.z(), 0.0, 1e-15);
 }
+
+// initial: uniform — each episode (seed) starts at an independent uniform draw in [min, max]; with
+// mu = noise = 0 that current then stays constant. Mean and variance of the draws against U[a, b].
+TEST(Current, UniformInitialDrawsAConstantCurrentPerEpisode) {
+  CurrentDef d;
+  d.type = CurrentType::kGaussMarkov;
+  d.speed = {0.2, 0.0, 0.4, 0.0, 0.0, true};
+  d.horizontal_angle = {0.0, -std::numbers::pi, std::numbers::pi, 0.0, 0.0, true};
+  d.vertical_angle = {0.1, 0.0, 0.5, 0.0, 0.0, false};  // not uniform: at its mean
+  const int n = 20000;
+  double sum = 0, sum2 = 0, sum_a = 0;
+  for (int k = 0; k < n; ++k) {
+    CurrentState s = current_initial(d, static_cast<std::uint64_t>(k));
+    ASSERT_GE(s.speed, 0.0);
+    ASSERT_LE(s.speed, 0.4);
+    ASSERT_EQ(s.vertical_angle, 0.1);
+    sum += s.speed;
+    sum2 += s.speed * s.speed;
+    sum_a += s.horizontal_angle;
+    if (k < 20) {
+      const Vec3 v0 = current_velocity_W(d, s);
+      for (int i = 0; i < 100; ++i) current_advance(d, s, 0.01);
+      EXPECT_EQ(current_velocity_W(d, s), v0) << "mu = noise = 0: constant within the episode";
+      EXPECT_EQ(current_initial(d, static_cast<std::uint64_t>(k)).speed, current_initial(d, static_cast<std::uint64_t>(k)).speed);
+    }
+  }
+  const double mean = sum / n, var = sum2 / n - mean * mean;
+  EXPECT_NEAR(mean, 0.2, 4 * std::sqrt(0.16 / 12 / n));          // 4 standard errors
+  EXPECT_NEAR(var, 0.16 / 12, 0.05 * 0.16 / 12);
+  EXPECT_NEAR(sum_a / n, 0.0, 4 * std::numbers::pi / std::sqrt(3.0 * n));
+  // The default (at the mean) is unchanged.
+  d.speed.uniform_initial = false;
+  EXPECT_EQ(current_initial(d, 7).speed, 0.2);
+}

@@ -206,3 +206,13 @@ TEST(ScenarioErrors, RewardShaping) {
   EXPECT_EQ(s.task.reward.shaping.weight, 50.0);
   EXPECT_EQ(s.task.reward.shaping.gamma, 0.98);
 }
+
+TEST(ScenarioErrors, CurrentUniformInitial) {
+  auto with = [&](const std::string& speed) {
+    return error_of(scenario_yaml() + "current: {type: gauss_markov, speed: " + speed + "}\n");
+  };
+  EXPECT_EQ(with("{mean: 0.2, min: 0, max: 0.4, initial: uniform}"), "no error");
+  EXPECT_HAS(with("{mean: 0.2, min: 0, max: 0.4, initial: random}"),
+             "current.speed.initial: unknown initial value (got 'random', expected mean or uniform)");
+  EXPECT_HAS(with("{mean: 0.2, initial: uniform}"), "current.speed.initial: uniform needs min < max (got min 0.2, max 0.2)");
+}

@@ -9,6 +9,9 @@
 //                 so the stationary variance noise^2 / (2 mu) does not depend on dt. (UUV
 //                 Simulator's `noise` is a per-update amplitude; docksim's is per sqrt(second).)
 //                 v_c = s [cos a cos b, sin a cos b, sin b]
+//                 Each channel starts at its mean, or (initial: uniform) at a value drawn
+//                 uniformly from [min, max] at every episode's start — with mu = noise = 0 a
+//                 random constant current per episode (domain randomisation of the current).
 #pragma once
 
 #include <cstdint>
@@ -27,6 +30,7 @@ struct GaussMarkovDef {
   double max = 0.0;    // clamp
   double mu = 0.0;     // mean-reversion rate [1/s] (>= 0; 0 gives a clamped random walk)
   double noise = 0.0;  // diffusion [unit / sqrt(s)] (>= 0)
+  bool uniform_initial = false;  // start uniform in [min, max] instead of at the mean
 };
 
 struct CurrentDef {
@@ -43,7 +47,8 @@ struct CurrentState {
   Rng rng;
 };
 
-// Initial state at the channel means, RNG seeded with `seed`.
+// Initial state at the channel means (or uniform in [min, max] for uniform_initial channels, drawn
+// in the order speed, horizontal, vertical from the process's RNG), RNG seeded with `seed`.
 CurrentState current_initial(const CurrentDef& def, std::uint64_t seed);
 
 // Advances the process by dt [s] (no-op for none/constant).

@@ -7,10 +7,17 @@ namespace docksim {
 
 CurrentState current_initial(const CurrentDef& def, std::uint64_t seed) {
   CurrentState s;
-  s.speed = def.speed.mean;
-  s.horizontal_angle = def.horizontal_angle.mean;
-  s.vertical_angle = def.vertical_angle.mean;
   s.rng.seed(derive_seed(seed, /*stream: current*/ 1));
+  auto start = [&](const GaussMarkovDef& g) { return g.uniform_initial ? uniform(s.rng, g.min, g.max) : g.mean; };
+  if (def.type == CurrentType::kGaussMarkov) {
+    s.speed = start(def.speed);
+    s.horizontal_angle = start(def.horizontal_angle);
+    s.vertical_angle = start(def.vertical_angle);
+  } else {
+    s.speed = def.speed.mean;
+    s.horizontal_angle = def.horizontal_angle.mean;
+    s.vertical_angle = def.vertical_angle.mean;
+  }
   return s;
 }
 

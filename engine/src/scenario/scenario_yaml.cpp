@@ -62,7 +62,7 @@ std::pair<double, double> read_range(const YamlNode& n, double lo_bound, double 
 }
 
 GaussMarkovDef read_gauss_markov(const YamlNode& n) {
-  n.check_keys({"mean", "min", "max", "mu", "noise"});
+  n.check_keys({"mean", "min", "max", "mu", "noise", "initial"});
   GaussMarkovDef g;
   g.mean = n["mean"].as_double();
   g.min = n.get_double("min", g.mean);
@@ -71,6 +71,13 @@ GaussMarkovDef read_gauss_markov(const YamlNode& n) {
   g.noise = n.has("noise") ? n["noise"].as_double(0, kInf) : 0.0;
   if (!(g.min <= g.mean && g.mean <= g.max))
     n.fail(fmt::format("expected min <= mean <= max (got min {:g}, mean {:g}, max {:g})", g.min, g.mean, g.max));
+  if (n.has("initial")) {
+    const std::string initial = n["initial"].as_string();
+    if (initial == "uniform") g.uniform_initial = true;
+    else if (initial != "mean") n["initial"].fail(fmt::format("unknown initial value (got '{}', expected mean or uniform)", initial));
+    if (g.uniform_initial && !(g.min < g.max))
+      n["initial"].fail(fmt::format("uniform needs min < max (got min {:g}, max {:g})", g.min, g.max));
+  }
   return g;
 }
 
