@@ -54,6 +54,14 @@ add_test(NAME map_cli_tests
   COMMAND ${CMAKE_COMMAND} -E env DOCKSIM=$<TARGET_FILE:docksim_cli>
           bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_map_cli.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(map_cli_tests PROPERTIES LABELS cli)
+# docksim_cli_test(NAME SCRIPT [ARGS...]): tests/cli/SCRIPT REPO_ROOT ARGS... with DOCKSIM set, label cli.
+function(docksim_cli_test name script)
+  add_test(NAME ${name}
+    COMMAND ${CMAKE_COMMAND} -E env DOCKSIM=$<TARGET_FILE:docksim_cli>
+            bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/${script} ${PROJECT_SOURCE_DIR} ${ARGN})
+  set_tests_properties(${name} PROPERTIES LABELS cli)
+endfunction()
+docksim_cli_test(report_timeseries_tests test_report_timeseries.sh)
 
 # Golden hashes hold for the -O3 -march=native release flavour only (see test_determinism.cpp).
 if(DOCKSIM_NATIVE AND CMAKE_BUILD_TYPE STREQUAL "Release")

@@ -8,6 +8,9 @@ add_executable(docksim_cli
   docksim/cmd_map.cpp
   docksim/cmd_render.cpp
   docksim/cmd_report.cpp
+  docksim/report_timeseries.cpp
+  docksim/report_python.cpp
+  docksim/data_dir.cpp
   docksim/run_writer.cpp
   docksim/controllers.cpp
   docksim/cmd_sweep.cpp

@@ -1,8 +1,10 @@
 #!/usr/bin/python3
 """Learning curves of docksim training runs: episode return and success rate against
 environment steps, one PNG with two panels. With several logs (seeds), the line is the mean over
-seeds and the band +- one standard deviation; with one log, the smoothed curve over its raw
-episodes.
+seeds and the band its 95 % confidence interval: a percentile bootstrap of the mean over seeds
+(seeds drawn with replacement, 10 000 resamples, numpy's default_rng(0): the same logs give the
+same band; with one task this is rliable's stratified bootstrap; with 3 seeds a rough interval);
+with one log, the smoothed curve over its raw episodes.
 
     plot_learning_curves.py --out FILE.png [--label NAME] LOG.csv [[--label NAME] LOG.csv ...]
                             [--window N] [--title TEXT]
@@ -72,6 +74,18 @@ def rolling_mean(np, x, window):
     return (c[n] - c[lo]) / (n - lo)
 
 
+BOOTSTRAP_RESAMPLES = 10000
+
+
+def bootstrap_ci(np, y, level=0.95, reps=BOOTSTRAP_RESAMPLES, seed=0):
+    """Percentile bootstrap interval of the mean over the rows of y (seeds x grid points)."""
+    rng = np.random.default_rng(seed)
+    idx = rng.integers(0, y.shape[0], size=(reps, y.shape[0]))
+    means = y[idx].mean(axis=1)
+    tail = 100 * (1 - level) / 2
+    return np.percentile(means, tail, axis=0), np.percentile(means, 100 - tail, axis=0)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--out", required=True, help="output PNG")
@@ -110,11 +124,10 @@ def main():
                 ax.plot(s, raw, ".", ms=2, color=colour, alpha=0.25, label="episodes")
             ax.plot(grid, y[0], color=colour, lw=2, label=f"{labels[0]} (window {window})")
         else:
-            mean, std = y.mean(axis=0), y.std(axis=0)
-            lo_band, hi_band = mean - std, mean + std
-            if raw_index == 2:
-                lo_band, hi_band = np.clip(lo_band, 0, 100), np.clip(hi_band, 0, 100)
-            ax.fill_between(grid, lo_band, hi_band, color=colour, alpha=0.25, lw=0, label="± 1 std")
+            mean = y.mean(axis=0)
+            lo_band, hi_band = bootstrap_ci(np, y)
+            ax.fill_between(grid, lo_band, hi_band, color=colour, alpha=0.25, lw=0,
+                            label="95 % CI of the mean (bootstrap over seeds)")
             ax.plot(grid, mean, color=colour, lw=2, label=f"mean of {len(data)} seeds (window {window})")
         ax.set_xlabel("environment steps")
         ax.set_ylabel(name)
@@ -142,7 +155,12 @@ def main():
         fr = np.array([f[0] for f in finals])
         fk = np.array([f[1] for f in finals])
         print(f"| mean ± std | | | {fr.mean():.1f} ± {fr.std():.1f} | {fk.mean():.1f} ± {fk.std():.1f}% |")
-    print(f"\nFinal values: mean over each log's last {window} episodes.")
+        (rl,), (rh,) = bootstrap_ci(np, fr[:, None])
+        (kl,), (kh,) = bootstrap_ci(np, fk[:, None])
+        print(f"| mean [95 % CI] | | | {fr.mean():.1f} [{rl:.1f}, {rh:.1f}] | {fk.mean():.1f} [{kl:.1f}, {kh:.1f}]% |")
+    print(f"\nFinal values: mean over each log's last {window} episodes"
+          + (f"; CI: percentile bootstrap of the mean over the {len(data)} seeds ({BOOTSTRAP_RESAMPLES} resamples, seed 0)."
+             if len(data) > 1 else "."))
 
 
 if __name__ == "__main__":

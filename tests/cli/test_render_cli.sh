@@ -115,8 +115,8 @@ links=$(grep -o '](figures/[^)]*)' "$md" | sed 's/^](//; s/)$//')
 n_links=$(echo "$links" | wc -l)
 missing=0
 for l in $links; do [ -s "$tmp/rep/$l" ] || { missing=1; echo "missing $l"; }; done
-[ "$missing" -eq 0 ] && [ "$n_links" -eq 5 ]
-check "report links overview, close-up and 3 snapshots, all present ($n_links links)" $?
+[ "$missing" -eq 0 ] && [ "$n_links" -eq 8 ]
+check "report links overview, close-up, 3 time series and 3 snapshots, all present ($n_links links)" $?
 grep -q "](/" "$md"
 [ $? -ne 0 ]
 check "report links are relative" $?

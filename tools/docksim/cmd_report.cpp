@@ -1,9 +1,9 @@
 // docksim report — a Markdown report of a run directory (opens on GitHub: relative links):
 // results table from summary.json, the overview trajectory figure, learning curves (when the
-// run has training logs; drawn by tools/plot_learning_curves.py), per-episode snapshots.
-//   OUT/report.md, OUT/figures/{overview,episode_NNN,learning_curves}.png
-#include <sys/wait.h>
-
+// run has training logs; drawn by tools/plot_learning_curves.py), time series of the episodes
+// (report_timeseries.h; drawn by tools/plot_timeseries.py), per-episode snapshots.
+//   OUT/report.md, OUT/figures/{overview,episode_NNN,learning_curves,timeseries_*}.png,
+//   OUT/figures/timeseries{,_stats}.csv
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -19,6 +19,9 @@
 #include "docksim/csv_io.h"
 #include "docksim/error.h"
 #include "docksim/scene_builder.h"
+#include "report_fields.h"
+#include "report_python.h"
+#include "report_timeseries.h"
 
 namespace docksim::cli {
 
@@ -81,34 +84,19 @@ std::vector<std::string> find_train_logs(const std::string& dir) {
   return logs;
 }
 
-std::string shell_quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
 // Runs tools/plot_learning_curves.py; returns its stdout (a Markdown table) or throws.
 std::string plot_learning_curves(const std::vector<std::string>& logs, const std::string& run_dir,
                                  const std::string& png) {
-  const char* py = std::getenv("DOCKSIM_PYTHON");
-  const char* script = std::getenv("DOCKSIM_PLOT_SCRIPT");
-  std::string cmd = "MPLBACKEND=Agg " + shell_quote(py ? py : "/usr/bin/python3") + " " +
-                    shell_quote(script ? script : DOCKSIM_SOURCE_DIR "/tools/plot_learning_curves.py") +
-                    " --out " + shell_quote(png);
+  std::vector<std::string> args = {"--out", png};
   for (const auto& log : logs) {
     const std::string label = fs::relative(fs::path(log).parent_path(), run_dir).string();
-    cmd += " --label " + shell_quote(label == "." ? "run" : label) + " " + shell_quote(log);
+    args.insert(args.end(), {"--label", label == "." ? "run" : label, log});
   }
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  if (!pipe) throw std::runtime_error("report: cannot start " + cmd);
-  std::string out;
-  char buf[4096];
-  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, pipe)) > 0;) out.append(buf, n);
-  const int status = ::pclose(pipe);
-  if (status != 0)
-    throw std::runtime_error(fmt::format("report: learning curves failed (exit status {}): {}",
-                                         WIFEXITED(status) ? WEXITSTATUS(status) : status, cmd));
-  return out;
+  try {
+    return run_plot_script("plot_learning_curves.py", args);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(std::string("learning curves failed: ") + e.what());
+  }
 }
 
 void write_results(std::ostream& md, const json& s) {
@@ -134,7 +122,7 @@ void write_results(std::ostream& md, const json& s) {
   md << fmt::format("| speed at first contact | {} m/s |\n", fixed(number(s, "mean_first_contact_speed_mps"), 2));
   md << fmt::format("| arrival speed (docked episodes) | {} m/s |\n", fixed(number(s, "mean_arrival_speed_mps"), 2));
   md << fmt::format("| energy (Σ\\|thrust\\| dt) | {} N s per episode |\n\n",
-                    fixed(number(s, "mean_energy_Ns"), 1));
+                    fixed(thrust_impulse_Ns(s, true), 1));
   if (!s.contains("per_episode") || !s["per_episode"].is_array()) return;
   md << "| episode | end | steps | time [s] | return | contacts (outside / inside) | time in contact [s] | largest "
         "impulse [N s] | nose at the end (x, y) [m] | energy [N s] |\n"
@@ -148,10 +136,10 @@ void write_results(std::ostream& md, const json& s) {
         e["final_nose_m"][0].is_number() && e["final_nose_m"][1].is_number())
       nose = fmt::format("{:.2f}, {:.2f}", e["final_nose_m"][0].get<double>(), e["final_nose_m"][1].get<double>());
     md << fmt::format("| {} | {} | {} | {} | {} | {} ({} / {}) | {} | {} | {} | {} |\n", text(e, "episode"),
-                      text(e, "reason"), fixed(number(e, "steps"), 0), fixed(number(e, "time_s"), 1),
+                      episode_end(e), fixed(number(e, "steps"), 0), fixed(number(e, "time_s"), 1),
                       fixed(number(e, "return"), 1), fixed(number(e, "contacts"), 0),
                       fixed(number(e, "contacts_outside"), 0), fixed(inside, 0), fixed(number(e, "contact_time_s"), 2),
-                      fixed(number(e, "max_impulse_Ns"), 2), nose, fixed(number(e, "energy_Ns"), 1));
+                      fixed(number(e, "max_impulse_Ns"), 2), nose, fixed(thrust_impulse_Ns(e, false), 1));
   }
   md << "\n";
 }
@@ -162,7 +150,7 @@ void write_snapshot_grid(std::ostream& md, const std::vector<TrajectoryData>& tr
   std::map<int, std::string> reason;
   if (summary.contains("per_episode") && summary["per_episode"].is_array())
     for (const auto& e : summary["per_episode"])
-      if (number(e, "episode")) reason[int(*number(e, "episode"))] = text(e, "reason", "");
+      if (number(e, "episode")) reason[int(*number(e, "episode"))] = episode_end(e);
   for (std::size_t row = 0; row < shown; row += 3) {
     std::string head = "|", rule = "|", pics = "|";
     for (std::size_t i = row; i < std::min(row + 3, shown); ++i) {
@@ -253,6 +241,7 @@ int report_command(const ReportOptions& o) {
   std::optional<ScenarioDef> scenario;
   if (!scenario_file.empty()) scenario = load_scenario(scenario_file);
   const std::vector<TrajectoryData> trajs = run ? read_run(*run, *scenario) : std::vector<TrajectoryData>{};
+  const TimeSeries series = run ? read_time_series(*run, *scenario) : TimeSeries{};
   const std::string out = o.out.empty() ? o.run : o.out;
   const fs::path figures = fs::path(out) / "figures";
   fs::create_directories(figures);
@@ -291,9 +280,12 @@ int report_command(const ReportOptions& o) {
     md << "## Results\n\nNo `summary.json` in this directory (it comes from `docksim run`).\n\n";
   write_evaluation(md, o.run);
 
-  if (run)
+  std::string series_error;
+  int series_figures = 0;
+  if (run) {
     write_trajectory_section(md);
-  else
+    series_figures = write_time_series_section(md, series, figures.string(), &series_error);
+  } else
     md << "## Trajectories\n\nNo episode trajectories in this directory (`episodes/episode_NNN.csv`, "
           "written by `docksim run --out DIR`).\n\n";
 
@@ -307,8 +299,9 @@ int report_command(const ReportOptions& o) {
   } else {
     md << "![Episode return and success rate vs environment steps](figures/learning_curves.png)\n\n"
        << "Episode return and success rate against environment steps, smoothed over a window of "
-          "episodes; with several seeds the line is the mean over seeds and the band ± one "
-          "standard deviation.\n\n"
+          "episodes; with several seeds the line is the mean over seeds and the band its 95 % "
+          "confidence interval (percentile bootstrap over seeds, 10 000 resamples, seed 0: with few "
+          "seeds a rough interval).\n\n"
        << curves << "\n";
   }
 
@@ -322,11 +315,10 @@ int report_command(const ReportOptions& o) {
 
   const std::string abs = fs::absolute(out).lexically_normal().string();
   std::printf("wrote %s/report.md and %zu figures in %s/figures/\n", abs.c_str(),
-              (run ? shown + 2 : 0) + (curves_error.empty() && !logs.empty()), abs.c_str());
-  if (!curves_error.empty()) {
-    std::fprintf(stderr, "error: %s\n", curves_error.c_str());
-    return 1;
-  }
+              (run ? shown + 2 : 0) + series_figures + (curves_error.empty() && !logs.empty()), abs.c_str());
+  for (const std::string* error : {&curves_error, &series_error})
+    if (!error->empty()) std::fprintf(stderr, "error: %s\n", error->c_str());
+  if (!curves_error.empty() || !series_error.empty()) return 1;
   return 0;
 }
 

@@ -7,6 +7,7 @@
 
 #include "commands.h"
 #include "controllers.h"
+#include "data_dir.h"
 #include "docksim/error.h"
 #include "docksim/scene_builder.h"
 #include "progress.h"
@@ -18,7 +19,7 @@ namespace docksim::cli {
 namespace {
 
 struct RunOptions {
-  std::string scenario = std::string(DOCKSIM_SOURCE_DIR) + "/scenarios/paper-2d.yaml";
+  std::string scenario = data_path("scenarios/paper-2d.yaml");
   std::string controller = "baseline";
   int episodes = 10;
   std::optional<std::uint64_t> seed;

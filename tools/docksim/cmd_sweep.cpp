@@ -17,6 +17,7 @@
 #include <fmt/format.h>
 
 #include "commands.h"
+#include "data_dir.h"
 #include "docksim/error.h"
 #include "mpi/mpi_launch.h"
 #include "mpi_support.h"
@@ -78,7 +79,7 @@ void print_aggregate(const sweep::AggregateResult& r) {
 sweep::AggregateResult aggregate(const SweepContext& ctx) {
   sweep::AggregateOptions a;
   if (const char* py = std::getenv("DOCKSIM_PYTHON")) a.python = py;
-  a.tools_dir = DOCKSIM_SOURCE_DIR "/tools";
+  a.tools_dir = data_path("tools");
   return sweep::aggregate_sweep(ctx.spec, ctx.cells, ctx.out, a);
 }
 
@@ -113,7 +114,7 @@ int sweep_main(const SweepOptions& o) {
   if (o.cpus_per_task < 1) throw std::invalid_argument("--cpus-per-task must be >= 1");
   SweepContext ctx;
   ctx.file = fs::absolute(o.file).lexically_normal().string();
-  ctx.spec = sweep::load_sweep(o.file, DOCKSIM_SOURCE_DIR "/scenarios");
+  ctx.spec = sweep::load_sweep(o.file, data_path("scenarios"));
   ctx.out = fs::absolute(o.out.empty() ? ctx.spec.out : o.out).lexically_normal().string();
   ctx.cells = sweep::expand(ctx.spec);
   if (o.cell >= 0) return run_cell(ctx, o.cell, o.executor_name);  // checked by whoever started it

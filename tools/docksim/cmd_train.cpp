@@ -18,6 +18,7 @@
 #include <fmt/format.h>
 
 #include "commands.h"
+#include "data_dir.h"
 #include "docksim/error.h"
 #include "mpi/mpi_launch.h"
 #include "mpi_support.h"
@@ -33,7 +34,7 @@ namespace docksim::cli {
 namespace {
 
 struct TrainOptions {
-  std::string scenario = std::string(DOCKSIM_SOURCE_DIR) + "/scenarios/paper-2d.yaml";
+  std::string scenario = data_path("scenarios/paper-2d.yaml");
   std::string algo;
   std::optional<std::int64_t> steps, seed;
   std::string config;
