@@ -31,6 +31,17 @@ check "the station's surface voxels scale as 1/r^2 ($v05 at 5 cm, $v10 at 10 cm)
 check "the same scenario gives a byte-identical map" $?
 "$bin" map --help | grep -q -- "--resolution"
 check "map --help lists its options" $?
+# --- the file's axes: ENU (z up, for octovis) by default, the world's NED with --frame ned
+grep -qF "file axes        ENU: x east, y north, z up" "$tmp/map.txt"
+check "map writes ENU by default and says so" $?
+"$bin" map --help | grep -q -- "--frame TEXT=enu"
+check "map --help lists --frame with its default enu" $?
+"$bin" map "$s2" --out "$tmp/s2_ned.bt" --frame ned > "$tmp/ned.txt" 2>&1 && grep -qF "file axes        NED" "$tmp/ned.txt"
+check "map --frame ned" $?
+cmp -s "$tmp/s2.bt" "$tmp/s2_ned.bt"
+[ $? -ne 0 ] && [ "$(voxels "$tmp/ned.txt")" = "$(voxels "$tmp/map.txt")" ]
+check "ENU and NED files differ and hold the same voxels" $?
+expect_error "bad --frame" "--frame must be enu or ned (got 'up')" "$bin" map "$s2" --out "$tmp/never.bt" --frame up
 
 # --- bad input: exit status 2 with one clear message, nothing written
 # edit KEY_SED OUT: a copy of sonar-2d with one line changed and its paths made absolute

@@ -4,6 +4,7 @@ add_executable(docksim_sensing_tests
   test_ray_casting.cpp
   test_sonar.cpp
   test_sensing_errors.cpp
+  test_map_file_frame.cpp
 )
 # The voxeliser's internal triangle-box test is checked directly.
 target_include_directories(docksim_sensing_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/src/sensing)

@@ -73,6 +73,13 @@ struct MapSceneDef {
 
 MapSceneDef default_map_scene_def();
 
+// The axes of a written map file. docksim's world is NED (x north, y east, z down); octovis and
+// ROS tools expect z up, so `docksim map` writes ENU by default: x_E = y_N, y_E = x_N,
+// z_U = -z_D (a rotation, not a mirror). The voxel grid maps onto itself exactly (voxel
+// [k r, (k+1) r) in z_D becomes [-(k+1) r, -k r) in z_U), so no voxel is added or lost.
+enum class MapFileFrame { kNed, kEnu };
+const char* to_string(MapFileFrame f);
+
 // Numbers for the CLI and logs.
 struct MapStats {
   double resolution = 0.0;               // [m]
@@ -97,9 +104,10 @@ class OccupancyMap {
 
   // Reads an OctoMap binary file (.bt). Throws LoadError (file = path) if it cannot.
   static OccupancyMap read_bt(const std::string& path);
-  // Writes the map as an OctoMap binary file (.bt; octovis and other OctoMap tools open it).
-  // Throws std::runtime_error if the file cannot be written.
-  void write_bt(const std::string& path) const;
+  // Writes the map as an OctoMap binary file (.bt; octovis and other OctoMap tools open it), in
+  // the world's NED axes or turned into ENU (MapFileFrame). Throws std::runtime_error if the
+  // file cannot be written. read_bt reads a file as it is (an ENU file stays ENU).
+  void write_bt(const std::string& path, MapFileFrame frame = MapFileFrame::kNed) const;
 
   double resolution() const;   // [m]
   const MapStats& stats() const;

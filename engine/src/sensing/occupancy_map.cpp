@@ -95,7 +95,37 @@ OccupancyMap OccupancyMap::read_bt(const std::string& path) {
   return OccupancyMap(std::move(impl));
 }
 
-void OccupancyMap::write_bt(const std::string& path) const {
+const char* to_string(MapFileFrame f) { return f == MapFileFrame::kEnu ? "enu" : "ned"; }
+
+namespace {
+
+// The same occupied voxels with NED axes turned into ENU (x_E = y_N, y_E = x_N, z_U = -z_D).
+// Every leaf (a voxel, or a pruned block of 2^m voxels per axis, aligned) maps onto an aligned
+// block of the same size: its centre's image names it, whatever voxel boundary the centre is on.
+void to_enu(const MapOcTree& ned, MapOcTree& enu) {
+  for (auto it = ned.begin_leafs(), end = ned.end_leafs(); it != end; ++it) {
+    if (!ned.isNodeOccupied(*it)) continue;
+    const unsigned depth = it.getDepth();
+    const octomap::OcTreeKey key = it.getKey();
+    const double x = ned.keyToCoord(key[0], depth), y = ned.keyToCoord(key[1], depth),
+                 z = ned.keyToCoord(key[2], depth);
+    const octomap::OcTreeKey k_enu = enu.coordToKey(y, x, -z);
+    if (depth == ned.getTreeDepth()) enu.setNodeValue(k_enu, it->getLogOdds(), /*lazy_eval=*/true);
+    else enu.set_block(k_enu, depth, it->getLogOdds());
+  }
+  enu.updateInnerOccupancy();
+  enu.prune();
+}
+
+}  // namespace
+
+void OccupancyMap::write_bt(const std::string& path, MapFileFrame frame) const {
+  if (frame == MapFileFrame::kEnu) {
+    MapOcTree enu(impl_->tree.getResolution());
+    to_enu(impl_->tree, enu);
+    if (!enu.writeBinaryConst(path)) throw std::runtime_error(path + ": cannot write the OctoMap binary file");
+    return;
+  }
   if (!impl_->tree.writeBinaryConst(path)) {
     throw std::runtime_error(path + ": cannot write the OctoMap binary file");
   }
