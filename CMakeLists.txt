@@ -65,6 +65,13 @@ if(DOCKSIM_PYTHON)
   target_compile_options(docksim_flags INTERFACE -fno-semantic-interposition)
 endif()
 
+# `cmake --install build --prefix P`: P/bin/docksim, its data in P/share/docksim (found relative
+# to the executable: tools/docksim/data_dir.h), the Python package in
+# P/lib/python3/dist-packages/docksim when it is built (python/CMakeLists.txt).
+include(GNUInstallDirs)
+set(DOCKSIM_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/docksim)
+install(DIRECTORY scenarios assets configs DESTINATION ${DOCKSIM_INSTALL_DATADIR})
+
 add_subdirectory(engine)
 add_subdirectory(agents)
 add_subdirectory(tools)

@@ -37,3 +37,11 @@ set(docksim_python_files
 foreach(f IN LISTS docksim_python_files)
   configure_file(docksim/${f} ${DOCKSIM_PYTHON_DIR}/${f} COPYONLY)
 endforeach()
+
+# cmake --install: the package in <prefix>/lib/python3/dist-packages/docksim (Debian's layout;
+# PYTHONPATH=<prefix>/lib/python3/dist-packages), finding the data in <prefix>/share/docksim and
+# the CLI in <prefix>/bin (_paths.py).
+set(DOCKSIM_INSTALL_PYTHONDIR ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages/docksim)
+install(TARGETS _docksim LIBRARY DESTINATION ${DOCKSIM_INSTALL_PYTHONDIR})
+list(TRANSFORM docksim_python_files PREPEND docksim/ OUTPUT_VARIABLE docksim_python_sources)
+install(FILES ${docksim_python_sources} DESTINATION ${DOCKSIM_INSTALL_PYTHONDIR})

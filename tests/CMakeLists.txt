@@ -62,6 +62,9 @@ function(docksim_cli_test name script)
   set_tests_properties(${name} PROPERTIES LABELS cli)
 endfunction()
 docksim_cli_test(report_timeseries_tests test_report_timeseries.sh)
+# cmake --install into a temporary prefix, moved, run from another directory (needs the whole
+# build: the CLI and, when DOCKSIM_PYTHON, the extension).
+docksim_cli_test(install_tests test_install.sh ${CMAKE_BINARY_DIR} ${DOCKSIM_PYTHON})
 
 # Golden hashes hold for the -O3 -march=native release flavour only (see test_determinism.cpp).
 if(DOCKSIM_NATIVE AND CMAKE_BUILD_TYPE STREQUAL "Release")

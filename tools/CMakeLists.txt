@@ -29,3 +29,8 @@ if(DOCKSIM_MPI)
   target_link_libraries(docksim_cli PRIVATE docksim_mpi)
   target_compile_definitions(docksim_cli PRIVATE DOCKSIM_HAVE_MPI=1)
 endif()
+
+# The binary in <prefix>/bin, the scripts it runs (report, sweep) in <prefix>/share/docksim/tools.
+install(TARGETS docksim_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(PROGRAMS plot_learning_curves.py plot_timeseries.py plot_sweep.py
+        DESTINATION ${DOCKSIM_INSTALL_DATADIR}/tools)
