@@ -3,7 +3,8 @@
 environment steps, one PNG with two panels. With several logs (seeds), the line is the mean over
 seeds and the band its 95 % confidence interval: a percentile bootstrap of the mean over seeds
 (seeds drawn with replacement, 10 000 resamples, numpy's default_rng(0): the same logs give the
-same band; with one task this is rliable's stratified bootstrap; with 3 seeds a rough interval);
+same band; with one task this is rliable's stratified bootstrap; with 3 seeds it is about the
+seeds' range, one seed drawn 3 times having probability 1/27 > 2.5 %);
 with one log, the smoothed curve over its raw episodes.
 
     plot_learning_curves.py --out FILE.png [--label NAME] LOG.csv [[--label NAME] LOG.csv ...]

@@ -300,8 +300,8 @@ int report_command(const ReportOptions& o) {
     md << "![Episode return and success rate vs environment steps](figures/learning_curves.png)\n\n"
        << "Episode return and success rate against environment steps, smoothed over a window of "
           "episodes; with several seeds the line is the mean over seeds and the band its 95 % "
-          "confidence interval (percentile bootstrap over seeds, 10 000 resamples, seed 0: with few "
-          "seeds a rough interval).\n\n"
+          "confidence interval (percentile bootstrap over seeds, 10 000 resamples, seed 0; with 3 "
+          "seeds it is about the seeds' range).\n\n"
        << curves << "\n";
   }
 

@@ -206,16 +206,16 @@ int write_time_series_section(std::ostream& md, const TimeSeries& ts, const std:
     md << "The time series could not be drawn: `" << *error << "`\n\n";
     return 0;
   }
-  md << "Every episode over time (thin lines, one colour per episode, as in the figures above), and "
-        "over episodes: the mean (black) and the 10-90 % band of the episodes still running at "
-        "that step (an episode that ended has no value; the last panel of the first figure "
-        "counts them). The axis is time since the start [s] = step × control step, the same for every "
-        "episode. Errors are relative to the station frame: distance of the nose to the goal, its "
-        "distance from the docking axis (cross-track), the heading error (and pitch in 6 DOF); "
-        "contacts counts contact onsets so far, with the impulse of the onsets in each step. The "
-        "first row (t = 0) is the start, before any step: its commands and reward are 0. The "
-        "numbers are in `figures/timeseries.csv` (per episode) and `figures/timeseries_stats.csv` "
-        "(mean, p10, p90, n per step).\n\n"
+  md << "Every episode over time (thin lines, one colour per episode), and over episodes: the "
+        "mean (black) and the 10-90 % band of the episodes still running at that step (an "
+        "episode that ended has no value; the last panel of the first figure counts them; where "
+        "episodes end, the mean and band jump). The axis is time since the start [s] = step × "
+        "control step, the same for every episode. Errors are relative to the station frame: "
+        "distance of the nose to the goal, its distance from the docking axis (cross-track), the "
+        "heading error (and pitch in 6 DOF); contacts counts contact onsets so far, with the "
+        "impulse of the onsets in each step. The first row (t = 0) is the start, before any step: "
+        "its commands and reward are 0. The numbers are in `figures/timeseries.csv` (per episode) "
+        "and `figures/timeseries_stats.csv` (mean, p10, p90, n per step).\n\n"
      << "![Distance, cross-track and heading error, contacts over time](figures/timeseries_state.png)\n\n"
      << "![Thruster commands over time](figures/timeseries_commands.png)\n\n"
      << "![Reward and its terms over time](figures/timeseries_rewards.png)\n\n";
