@@ -29,11 +29,12 @@ int main(int argc, char** argv) {
   actions[train] = docksim::cli::add_train(*train);
   auto* eval = app.add_subcommand("eval", "Evaluate trained policies (paper or full protocol; IQM with bootstrap CIs over runs)");
   actions[eval] = docksim::cli::add_eval(*eval);
-  auto* map_cmd = app.add_subcommand("map", "Build a scenario's occupancy map and write it as an OctoMap .bt file");
+  auto* map_cmd = app.add_subcommand("map", "Build a scenario's occupancy map and write it as an OctoMap .bt file (z up, ENU, by default)");
   actions[map_cmd] = docksim::cli::add_map(*map_cmd);
   auto* render = app.add_subcommand("render", "Draw a scenario and trajectories off screen to a PNG file");
   actions[render] = docksim::cli::add_render(*render);
-  auto* report = app.add_subcommand("report", "Write a Markdown report of a run directory with its figures");
+  auto* report = app.add_subcommand("report", "Write a Markdown report of a run directory: results, figures, time series of the episodes, "
+                                     "learning curves (95 % bootstrap band over seeds)");
   actions[report] = docksim::cli::add_report(*report);
   auto* sweep = app.add_subcommand("sweep", "Run a grid of training runs and evaluations (local, MPI or Slurm) and aggregate it");
   actions[sweep] = docksim::cli::add_sweep(*sweep);
