@@ -1,6 +1,7 @@
 """`pip install .`: builds the extension docksim._docksim and the docksim CLI with the project's
-CMake build, then packages python/docksim with them, the shipped scenarios and the assets
-(docksim/data/, docksim/bin/docksim), so an installed docksim needs no source tree.
+CMake build, then packages python/docksim with them, the shipped scenarios, assets, configs and the plot
+scripts the CLI runs (docksim/data/, docksim/bin/docksim, which finds its data in ../data), so an
+installed docksim needs no source tree.
 
 The CMake build directory is build/ (the `default` preset, shared with the README's build, so a
 built tree installs in seconds); DOCKSIM_BUILD_DIR picks another (configured as Release) and
@@ -46,9 +47,13 @@ class CMakeBuild(build_ext):
         shutil.copy2(extension, dest)
         (package / "bin").mkdir(exist_ok=True)
         shutil.copy2(Path(build_dir) / "tools" / "docksim", package / "bin" / "docksim")
-        for d in ["scenarios", "assets"]:
+        for d in ["scenarios", "assets", "configs"]:
             shutil.rmtree(package / "data" / d, ignore_errors=True)
             shutil.copytree(ROOT / d, package / "data" / d)
+        # The plot scripts the CLI runs (report, sweep), where it looks for them: data/tools.
+        (package / "data" / "tools").mkdir(exist_ok=True)
+        for script in ["plot_learning_curves.py", "plot_timeseries.py", "plot_sweep.py"]:
+            shutil.copy2(ROOT / "tools" / script, package / "data" / "tools" / script)
 
 
 setup(

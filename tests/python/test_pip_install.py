@@ -36,3 +36,11 @@ def test_pip_install_offline_into_a_venv(root, tmp_path):
     proc = subprocess.run([str(python), "-c", check], cwd=tmp_path, env=env, capture_output=True, text=True)
     assert proc.returncode == 0, proc.stderr
     assert proc.stdout.split()[0] == "ok" and "(9,)" in proc.stdout and proc.stdout.split()[-1] == "ppo"
+    # The packaged CLI runs its default scenario from the package's data, not the source tree.
+    site = subprocess.run([str(python), "-c", "import docksim; print(docksim.__path__[0])"], env=env,
+                          capture_output=True, text=True, check=True).stdout.strip()
+    proc = subprocess.run([os.path.join(site, "bin", "docksim"), "run", "--episodes", "1", "--out", "run"],
+                          cwd=tmp_path, env=env, capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr
+    summary = (tmp_path / "run" / "summary.json").read_text()
+    assert f'"scenario": "{site}/data/scenarios/paper-2d.yaml"' in summary, summary[:300]

@@ -12,8 +12,10 @@ std::string find_data_dir() {
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   if (!ec) {
-    const fs::path installed = exe.parent_path().parent_path() / "share" / "docksim";
-    if (fs::is_directory(installed / "scenarios", ec)) return installed.string();
+    const fs::path prefix = exe.parent_path().parent_path();
+    // cmake --install: <prefix>/bin/docksim; pip install: docksim/bin/docksim beside docksim/data.
+    for (const fs::path& dir : {prefix / "share" / "docksim", prefix / "data"})
+      if (fs::is_directory(dir / "scenarios", ec)) return dir.string();
   }
   return DOCKSIM_SOURCE_DIR;
 }
