@@ -9,6 +9,7 @@ add_executable(docksim_cli
   docksim/cmd_render.cpp
   docksim/cmd_report.cpp
   docksim/report_timeseries.cpp
+  docksim/report_learning.cpp
   docksim/report_python.cpp
   docksim/data_dir.cpp
   docksim/run_writer.cpp

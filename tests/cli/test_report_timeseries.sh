@@ -120,4 +120,17 @@ ok = len(finals) == 4 and min(finals) <= lo < mean < hi <= max(finals) and abs(m
 sys.exit(0 if ok else 1)
 PY
 check "the final return's 95 % CI lies inside the seeds' range, around their mean ($(grep 'CI\]' "$tmp/lc1.txt"))" $?
+# --- report over a parent of training directories (a sweep's OUT/<scenario>/<algo>/seed_*): one
+# figure per directory holding seed_*/train_log.csv, found up to 3 levels down
+mkdir -p "$tmp/exp/task/algo_a" "$tmp/exp/task/algo_b"
+cp -r "$tmp"/train/seed_0 "$tmp"/train/seed_1 "$tmp/exp/task/algo_a/"
+cp -r "$tmp"/train/seed_2 "$tmp"/train/seed_3 "$tmp/exp/task/algo_b/"
+"$bin" report "$tmp/exp" > "$tmp/exp.txt" 2>&1
+check "report of a parent of training directories" $?
+md="$tmp/exp/report.md"
+grep -q "^### task/algo_a$" "$md" && grep -q "^### task/algo_b$" "$md" \
+  && grep -qF "](figures/learning_curves_task_algo_a.png)" "$md" && grep -qF "](figures/learning_curves_task_algo_b.png)" "$md" \
+  && [ "$(probe colours "$tmp/exp/figures/learning_curves_task_algo_b.png")" -gt 50 ] \
+  && [ "$(grep -c "^| mean \[95 % CI\] |" "$md")" -eq 2 ] && grep -q "^| seed_3 | 200 |" "$md"
+check "one learning-curve figure and table per method directory, with the seeds' CI" $?
 finish "report time series tests"

@@ -1,6 +1,7 @@
 // docksim report — a Markdown report of a run directory (opens on GitHub: relative links):
 // results table from summary.json, the overview trajectory figure, learning curves (when the
-// run has training logs; drawn by tools/plot_learning_curves.py), time series of the episodes
+// run has training logs, or per directory of seed_* runs below it: report_learning.h; drawn by
+// tools/plot_learning_curves.py), time series of the episodes
 // (report_timeseries.h; drawn by tools/plot_timeseries.py), per-episode snapshots.
 //   OUT/report.md, OUT/figures/{overview,episode_NNN,learning_curves,timeseries_*}.png,
 //   OUT/figures/timeseries{,_stats}.csv
@@ -20,7 +21,7 @@
 #include "docksim/error.h"
 #include "docksim/scene_builder.h"
 #include "report_fields.h"
-#include "report_python.h"
+#include "report_learning.h"
 #include "report_timeseries.h"
 
 namespace docksim::cli {
@@ -65,37 +66,6 @@ json read_summary(const std::string& dir) {
     return json::parse(in);
   } catch (const json::exception& e) {
     throw LoadError({path.string(), 0, 0}, "", std::string("not valid JSON: ") + e.what());
-  }
-}
-
-// RUN/train_log.csv, then RUN/seed_*/train_log.csv in name order.
-std::vector<std::string> find_train_logs(const std::string& dir) {
-  std::vector<std::string> logs;
-  std::error_code ec;
-  if (fs::is_regular_file(fs::path(dir) / "train_log.csv", ec))
-    logs.push_back((fs::path(dir) / "train_log.csv").string());
-  std::vector<std::string> seeds;
-  for (const auto& e : fs::directory_iterator(dir, ec))
-    if (e.is_directory() && e.path().filename().string().rfind("seed_", 0) == 0 &&
-        fs::is_regular_file(e.path() / "train_log.csv", ec))
-      seeds.push_back((e.path() / "train_log.csv").string());
-  std::sort(seeds.begin(), seeds.end());
-  logs.insert(logs.end(), seeds.begin(), seeds.end());
-  return logs;
-}
-
-// Runs tools/plot_learning_curves.py; returns its stdout (a Markdown table) or throws.
-std::string plot_learning_curves(const std::vector<std::string>& logs, const std::string& run_dir,
-                                 const std::string& png) {
-  std::vector<std::string> args = {"--out", png};
-  for (const auto& log : logs) {
-    const std::string label = fs::relative(fs::path(log).parent_path(), run_dir).string();
-    args.insert(args.end(), {"--label", label == "." ? "run" : label, log});
-  }
-  try {
-    return run_plot_script("plot_learning_curves.py", args);
-  } catch (const std::runtime_error& e) {
-    throw std::runtime_error(std::string("learning curves failed: ") + e.what());
   }
 }
 
@@ -229,7 +199,9 @@ int report_command(const ReportOptions& o) {
   if (fs::is_directory(fs::path(o.run) / "episodes", ec)) run = list_run(o.run);
   const bool has_summary = fs::exists(fs::path(o.run) / "summary.json", ec);
   const json summary = has_summary ? read_summary(o.run) : json::object();
-  const auto logs = find_train_logs(o.run);
+  const auto groups = find_learning_groups(o.run);
+  std::vector<std::string> logs;
+  for (const auto& g : groups) logs.insert(logs.end(), g.logs.begin(), g.logs.end());
   if (!run && !has_summary && logs.empty())
     throw LoadError({o.run, 0, 0}, "",
                     "not a run directory (no episodes/episode_NNN.csv, summary.json or train_log.csv; "
@@ -253,14 +225,8 @@ int report_command(const ReportOptions& o) {
     write_snapshots(*scenario, trajs, figures.string(), so);
     write_closeup(*scenario, trajs, (figures / "docking_closeup.png").string());
   }
-  std::string curves, curves_error;
-  if (!logs.empty()) {
-    try {
-      curves = plot_learning_curves(logs, o.run, (figures / "learning_curves.png").string());
-    } catch (const std::exception& e) {
-      curves_error = e.what();
-    }
-  }
+  const LearningCurves curves = draw_learning_curves(groups, figures.string());
+  const std::string curves_error = curves.error;
 
   AtomicFile file((fs::path(out) / "report.md").string());
   std::ostream& md = file.out();
@@ -294,15 +260,8 @@ int report_command(const ReportOptions& o) {
     md << "No training log in this run directory (`train_log.csv` or `seed_*/train_log.csv`)";
     if (has_summary) md << ": these episodes were run by the `" << text(summary, "controller") << "` controller";
     md << ", so there are no learning curves.\n\n";
-  } else if (!curves_error.empty()) {
-    md << "The learning curves could not be drawn: `" << curves_error << "`\n\n";
   } else {
-    md << "![Episode return and success rate vs environment steps](figures/learning_curves.png)\n\n"
-       << "Episode return and success rate against environment steps, smoothed over a window of "
-          "episodes; with several seeds the line is the mean over seeds and the band its 95 % "
-          "confidence interval (percentile bootstrap over seeds, 10 000 resamples, seed 0; with 3 "
-          "seeds it is about the seeds' range).\n\n"
-       << curves << "\n";
+    write_learning_section(md, groups, curves);
   }
 
   if (run) {
@@ -315,8 +274,8 @@ int report_command(const ReportOptions& o) {
 
   const std::string abs = fs::absolute(out).lexically_normal().string();
   std::printf("wrote %s/report.md and %zu figures in %s/figures/\n", abs.c_str(),
-              (run ? shown + 2 : 0) + series_figures + (curves_error.empty() && !logs.empty()), abs.c_str());
-  for (const std::string* error : {&curves_error, &series_error})
+              (run ? shown + 2 : 0) + series_figures + curves.figures.size(), abs.c_str());
+  for (const std::string* error : std::initializer_list<const std::string*>{&curves_error, &series_error})
     if (!error->empty()) std::fprintf(stderr, "error: %s\n", error->c_str());
   if (!curves_error.empty() || !series_error.empty()) return 1;
   return 0;
@@ -326,7 +285,8 @@ int report_command(const ReportOptions& o) {
 
 Action add_report(CLI::App& app) {
   auto o = std::make_shared<ReportOptions>();
-  app.add_option("run", o->run, "Run directory: episodes from run/eval, train logs from train (either or both)")
+  app.add_option("run", o->run, "Run directory: episodes from run/eval, train logs from train (either or both), or a "
+                 "parent of seed_* training directories (a sweep's output)")
       ->required();
   app.add_option("--out", o->out, "Report directory (default: the run directory)");
   app.add_option("--scenario", o->scenario, "Scenario file (default: the one summary.json or config.json names)");
