@@ -1,9 +1,10 @@
 // docksim report — a Markdown report of a run directory (opens on GitHub: relative links):
 // results table from summary.json, the overview trajectory figure, learning curves (when the
-// run has training logs; drawn by tools/plot_learning_curves.py), per-episode snapshots.
-//   OUT/report.md, OUT/figures/{overview,episode_NNN,learning_curves}.png
-#include <sys/wait.h>
-
+// run has training logs, or per directory of seed_* runs below it: report_learning.h; drawn by
+// tools/plot_learning_curves.py), time series of the episodes
+// (report_timeseries.h; drawn by tools/plot_timeseries.py), per-episode snapshots.
+//   OUT/report.md, OUT/figures/{overview,episode_NNN,learning_curves,timeseries_*}.png,
+//   OUT/figures/timeseries{,_stats}.csv
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -19,6 +20,9 @@
 #include "docksim/csv_io.h"
 #include "docksim/error.h"
 #include "docksim/scene_builder.h"
+#include "report_fields.h"
+#include "report_learning.h"
+#include "report_timeseries.h"
 
 namespace docksim::cli {
 
@@ -65,52 +69,6 @@ json read_summary(const std::string& dir) {
   }
 }
 
-// RUN/train_log.csv, then RUN/seed_*/train_log.csv in name order.
-std::vector<std::string> find_train_logs(const std::string& dir) {
-  std::vector<std::string> logs;
-  std::error_code ec;
-  if (fs::is_regular_file(fs::path(dir) / "train_log.csv", ec))
-    logs.push_back((fs::path(dir) / "train_log.csv").string());
-  std::vector<std::string> seeds;
-  for (const auto& e : fs::directory_iterator(dir, ec))
-    if (e.is_directory() && e.path().filename().string().rfind("seed_", 0) == 0 &&
-        fs::is_regular_file(e.path() / "train_log.csv", ec))
-      seeds.push_back((e.path() / "train_log.csv").string());
-  std::sort(seeds.begin(), seeds.end());
-  logs.insert(logs.end(), seeds.begin(), seeds.end());
-  return logs;
-}
-
-std::string shell_quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
-// Runs tools/plot_learning_curves.py; returns its stdout (a Markdown table) or throws.
-std::string plot_learning_curves(const std::vector<std::string>& logs, const std::string& run_dir,
-                                 const std::string& png) {
-  const char* py = std::getenv("DOCKSIM_PYTHON");
-  const char* script = std::getenv("DOCKSIM_PLOT_SCRIPT");
-  std::string cmd = "MPLBACKEND=Agg " + shell_quote(py ? py : "/usr/bin/python3") + " " +
-                    shell_quote(script ? script : DOCKSIM_SOURCE_DIR "/tools/plot_learning_curves.py") +
-                    " --out " + shell_quote(png);
-  for (const auto& log : logs) {
-    const std::string label = fs::relative(fs::path(log).parent_path(), run_dir).string();
-    cmd += " --label " + shell_quote(label == "." ? "run" : label) + " " + shell_quote(log);
-  }
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  if (!pipe) throw std::runtime_error("report: cannot start " + cmd);
-  std::string out;
-  char buf[4096];
-  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, pipe)) > 0;) out.append(buf, n);
-  const int status = ::pclose(pipe);
-  if (status != 0)
-    throw std::runtime_error(fmt::format("report: learning curves failed (exit status {}): {}",
-                                         WIFEXITED(status) ? WEXITSTATUS(status) : status, cmd));
-  return out;
-}
-
 void write_results(std::ostream& md, const json& s) {
   const auto episodes = number(s, "episodes"), docked = number(s, "docked");
   md << "## Results\n\n| metric | value |\n|---|---|\n";
@@ -134,7 +92,7 @@ void write_results(std::ostream& md, const json& s) {
   md << fmt::format("| speed at first contact | {} m/s |\n", fixed(number(s, "mean_first_contact_speed_mps"), 2));
   md << fmt::format("| arrival speed (docked episodes) | {} m/s |\n", fixed(number(s, "mean_arrival_speed_mps"), 2));
   md << fmt::format("| energy (Σ\\|thrust\\| dt) | {} N s per episode |\n\n",
-                    fixed(number(s, "mean_energy_Ns"), 1));
+                    fixed(thrust_impulse_Ns(s, true), 1));
   if (!s.contains("per_episode") || !s["per_episode"].is_array()) return;
   md << "| episode | end | steps | time [s] | return | contacts (outside / inside) | time in contact [s] | largest "
         "impulse [N s] | nose at the end (x, y) [m] | energy [N s] |\n"
@@ -148,10 +106,10 @@ void write_results(std::ostream& md, const json& s) {
         e["final_nose_m"][0].is_number() && e["final_nose_m"][1].is_number())
       nose = fmt::format("{:.2f}, {:.2f}", e["final_nose_m"][0].get<double>(), e["final_nose_m"][1].get<double>());
     md << fmt::format("| {} | {} | {} | {} | {} | {} ({} / {}) | {} | {} | {} | {} |\n", text(e, "episode"),
-                      text(e, "reason"), fixed(number(e, "steps"), 0), fixed(number(e, "time_s"), 1),
+                      episode_end(e), fixed(number(e, "steps"), 0), fixed(number(e, "time_s"), 1),
                       fixed(number(e, "return"), 1), fixed(number(e, "contacts"), 0),
                       fixed(number(e, "contacts_outside"), 0), fixed(inside, 0), fixed(number(e, "contact_time_s"), 2),
-                      fixed(number(e, "max_impulse_Ns"), 2), nose, fixed(number(e, "energy_Ns"), 1));
+                      fixed(number(e, "max_impulse_Ns"), 2), nose, fixed(thrust_impulse_Ns(e, false), 1));
   }
   md << "\n";
 }
@@ -162,7 +120,7 @@ void write_snapshot_grid(std::ostream& md, const std::vector<TrajectoryData>& tr
   std::map<int, std::string> reason;
   if (summary.contains("per_episode") && summary["per_episode"].is_array())
     for (const auto& e : summary["per_episode"])
-      if (number(e, "episode")) reason[int(*number(e, "episode"))] = text(e, "reason", "");
+      if (number(e, "episode")) reason[int(*number(e, "episode"))] = episode_end(e);
   for (std::size_t row = 0; row < shown; row += 3) {
     std::string head = "|", rule = "|", pics = "|";
     for (std::size_t i = row; i < std::min(row + 3, shown); ++i) {
@@ -241,7 +199,9 @@ int report_command(const ReportOptions& o) {
   if (fs::is_directory(fs::path(o.run) / "episodes", ec)) run = list_run(o.run);
   const bool has_summary = fs::exists(fs::path(o.run) / "summary.json", ec);
   const json summary = has_summary ? read_summary(o.run) : json::object();
-  const auto logs = find_train_logs(o.run);
+  const auto groups = find_learning_groups(o.run);
+  std::vector<std::string> logs;
+  for (const auto& g : groups) logs.insert(logs.end(), g.logs.begin(), g.logs.end());
   if (!run && !has_summary && logs.empty())
     throw LoadError({o.run, 0, 0}, "",
                     "not a run directory (no episodes/episode_NNN.csv, summary.json or train_log.csv; "
@@ -253,6 +213,7 @@ int report_command(const ReportOptions& o) {
   std::optional<ScenarioDef> scenario;
   if (!scenario_file.empty()) scenario = load_scenario(scenario_file);
   const std::vector<TrajectoryData> trajs = run ? read_run(*run, *scenario) : std::vector<TrajectoryData>{};
+  const TimeSeries series = run ? read_time_series(*run, *scenario) : TimeSeries{};
   const std::string out = o.out.empty() ? o.run : o.out;
   const fs::path figures = fs::path(out) / "figures";
   fs::create_directories(figures);
@@ -264,14 +225,8 @@ int report_command(const ReportOptions& o) {
     write_snapshots(*scenario, trajs, figures.string(), so);
     write_closeup(*scenario, trajs, (figures / "docking_closeup.png").string());
   }
-  std::string curves, curves_error;
-  if (!logs.empty()) {
-    try {
-      curves = plot_learning_curves(logs, o.run, (figures / "learning_curves.png").string());
-    } catch (const std::exception& e) {
-      curves_error = e.what();
-    }
-  }
+  const LearningCurves curves = draw_learning_curves(groups, figures.string());
+  const std::string curves_error = curves.error;
 
   AtomicFile file((fs::path(out) / "report.md").string());
   std::ostream& md = file.out();
@@ -291,9 +246,12 @@ int report_command(const ReportOptions& o) {
     md << "## Results\n\nNo `summary.json` in this directory (it comes from `docksim run`).\n\n";
   write_evaluation(md, o.run);
 
-  if (run)
+  std::string series_error;
+  int series_figures = 0;
+  if (run) {
     write_trajectory_section(md);
-  else
+    series_figures = write_time_series_section(md, series, figures.string(), &series_error);
+  } else
     md << "## Trajectories\n\nNo episode trajectories in this directory (`episodes/episode_NNN.csv`, "
           "written by `docksim run --out DIR`).\n\n";
 
@@ -302,14 +260,8 @@ int report_command(const ReportOptions& o) {
     md << "No training log in this run directory (`train_log.csv` or `seed_*/train_log.csv`)";
     if (has_summary) md << ": these episodes were run by the `" << text(summary, "controller") << "` controller";
     md << ", so there are no learning curves.\n\n";
-  } else if (!curves_error.empty()) {
-    md << "The learning curves could not be drawn: `" << curves_error << "`\n\n";
   } else {
-    md << "![Episode return and success rate vs environment steps](figures/learning_curves.png)\n\n"
-       << "Episode return and success rate against environment steps, smoothed over a window of "
-          "episodes; with several seeds the line is the mean over seeds and the band ± one "
-          "standard deviation.\n\n"
-       << curves << "\n";
+    write_learning_section(md, groups, curves);
   }
 
   if (run) {
@@ -322,11 +274,10 @@ int report_command(const ReportOptions& o) {
 
   const std::string abs = fs::absolute(out).lexically_normal().string();
   std::printf("wrote %s/report.md and %zu figures in %s/figures/\n", abs.c_str(),
-              (run ? shown + 2 : 0) + (curves_error.empty() && !logs.empty()), abs.c_str());
-  if (!curves_error.empty()) {
-    std::fprintf(stderr, "error: %s\n", curves_error.c_str());
-    return 1;
-  }
+              (run ? shown + 2 : 0) + series_figures + curves.figures.size(), abs.c_str());
+  for (const std::string* error : std::initializer_list<const std::string*>{&curves_error, &series_error})
+    if (!error->empty()) std::fprintf(stderr, "error: %s\n", error->c_str());
+  if (!curves_error.empty() || !series_error.empty()) return 1;
   return 0;
 }
 
@@ -334,7 +285,8 @@ int report_command(const ReportOptions& o) {
 
 Action add_report(CLI::App& app) {
   auto o = std::make_shared<ReportOptions>();
-  app.add_option("run", o->run, "Run directory: episodes from run/eval, train logs from train (either or both)")
+  app.add_option("run", o->run, "Run directory: episodes from run/eval, train logs from train (either or both), or a "
+                 "parent of seed_* training directories (a sweep's output)")
       ->required();
   app.add_option("--out", o->out, "Report directory (default: the run directory)");
   app.add_option("--scenario", o->scenario, "Scenario file (default: the one summary.json or config.json names)");
