@@ -18,6 +18,7 @@ add_library(docksim_rl STATIC
   obs_normalizer.cpp
   policy_controller.cpp
   policy_file.cpp
+  policy_scenario.cpp
   ppo.cpp
   replay_buffer.cpp
   rliable_metrics.cpp

@@ -12,13 +12,15 @@ nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlo
 }  // namespace
 
 nlohmann::json episode_json(const EpisodeRecord& r) {
-  nlohmann::json j = {{"episode", r.index},
+  nlohmann::json j = {{"run", r.run},
+                      {"episode", r.index},
                       {"success", r.success},
                       {"reason", to_string(r.reason)},
                       {"steps", r.steps},
                       {"time_s", r.time},
                       {"return", r.ret},
-                      {"energy_Ns", r.energy},
+                      {"thrust_impulse_Ns", r.thrust_impulse},
+                      {"thrust_energy_J", r.thrust_energy},
                       {"final_distance_m", r.final_distance},
                       {"start_nose_m", {r.start_nose.x(), r.start_nose.y(), r.start_nose.z()}},
                       {"final_nose_m", {r.final_nose.x(), r.final_nose.y(), r.final_nose.z()}},
@@ -50,7 +52,23 @@ void add_summary_json(nlohmann::json& j, const RunSummary& s) {
   for (int z = 0; z < kContactZones; ++z)
     j[std::string("mean_contacts_") + to_string(static_cast<ContactZone>(z))] = s.mean_by_zone[static_cast<std::size_t>(z)];
   j["mean_arrival_speed_mps"] = num(s.mean_arrival_speed);
-  j["mean_energy_Ns"] = s.mean_energy;
+  j["mean_thrust_impulse_Ns"] = s.mean_thrust_impulse;
+  j["mean_thrust_energy_J"] = s.mean_thrust_energy;
+}
+
+const nlohmann::json* records_of(const nlohmann::json& j) {
+  if (!j.is_object()) return nullptr;
+  for (const char* k : {kRecordsKey, "per_episode"})
+    if (j.contains(k) && j[k].is_array()) return &j[k];
+  return nullptr;
+}
+
+const nlohmann::json* field_of(const nlohmann::json& j, const std::string& key) {
+  if (!j.is_object()) return nullptr;
+  if (j.contains(key)) return &j[key];
+  const std::string old = key == "thrust_impulse_Ns" ? "energy_Ns" : key == "mean_thrust_impulse_Ns" ? "mean_energy_Ns" : "";
+  if (!old.empty() && j.contains(old)) return &j[old];
+  return nullptr;
 }
 
 }  // namespace docksim::agents

@@ -75,6 +75,18 @@ const char* activation_name(nn::Activation a) {
   return "?";
 }
 
+namespace {
+
+// The scenario's path from the policy file's directory (both made absolute from the working
+// directory the training ran in), so the policy finds its scenario from anywhere.
+std::string scenario_relative_to(const std::string& scenario_file, const std::string& policy_path) {
+  if (scenario_file.empty()) return "";
+  const std::filesystem::path from = std::filesystem::absolute(policy_path).parent_path().lexically_normal();
+  return std::filesystem::absolute(scenario_file).lexically_normal().lexically_relative(from).string();
+}
+
+}  // namespace
+
 void save_policy(const std::string& path, const PolicyFile& p) {
   std::vector<std::int64_t> layers = {p.net.input_size};
   std::vector<std::string> acts;
@@ -90,7 +102,8 @@ void save_policy(const std::string& path, const PolicyFile& p) {
       {"normalization", {{"enabled", p.normalize}, {"epsilon", p.norm_epsilon}, {"clip", p.norm_clip}}},
       {"network", {{"layers", layers}, {"activations", acts}}},
       {"action", {{"take", p.action_take}, {"squash", p.squash}}},
-      {"scenario", {{"file", p.scenario_file}, {"sha256", p.scenario_sha256}}},
+      {"scenario", {{"file", p.scenario_file}, {"relative_to_policy", scenario_relative_to(p.scenario_file, path)},
+                    {"sha256", p.scenario_sha256}}},
       {"training", p.training}};
   const std::string text = header.dump(1);
   std::vector<NpyArray> arrays;
@@ -178,6 +191,7 @@ static PolicyFile read_policy(const std::string& path) {
   if (h.contains("scenario") && h["scenario"].is_object()) {
     p.scenario_file = h["scenario"].value("file", "");
     p.scenario_sha256 = h["scenario"].value("sha256", "");
+    p.scenario_relative_to_policy = h["scenario"].value("relative_to_policy", "");  // "" before version 1.1
   }
   if (h.contains("training")) p.training = h["training"];
 

@@ -10,7 +10,10 @@
 //   "normalization": {"enabled": bool, "epsilon": 1e-8, "clip": 10.0},
 //   "network": {"layers": [in, h_1, ..., out], "activations": ["relu", ..., "tanh"]},
 //   "action": {"take": A, "squash": "clip" | "tanh"},
-//   "scenario": {"file": path, "sha256": hex of the file's bytes}, "training": {...}}
+//   "scenario": {"file": path as given to train (relative to its working directory, or absolute),
+//                "relative_to_policy": the same file's path from the policy file's directory
+//                (absent in older files), "sha256": hex of the file's bytes}, "training": {...}}
+// find_policy_scenario (policy_scenario.h) uses them to evaluate a policy from any directory.
 // The policy: x = clip((obs - obs_mean) / sqrt(obs_var + epsilon), ±clip) if enabled, else obs;
 // for each layer x = act_i(W_i x + b_i); a = x[:take]; then clip(a, -1, 1) or tanh(a). TD3: the
 // actor (tanh output), SAC: tanh of the mean half of the trunk, PPO: the clipped Gaussian mean.
@@ -41,6 +44,7 @@ struct PolicyFile {
   int action_take = 0;                   // leading outputs that are the action
   std::string squash = "clip";           // "clip" or "tanh"
   std::string scenario_file, scenario_sha256;
+  std::string scenario_relative_to_policy;  // from the policy file's directory ("" in older files)
   nlohmann::json training = nlohmann::json::object();  // provenance (seed, steps, config)
 };
 

@@ -25,7 +25,8 @@ EpisodeRecord run_episode(DockingEnv& env, Controller& controller, std::optional
   rec.steps = r.info.steps;
   rec.time = env.state().t;
   rec.contact = r.info.contact;
-  rec.energy = r.info.energy;
+  rec.thrust_impulse = r.info.thrust_impulse;
+  rec.thrust_energy = r.info.thrust_energy;
   rec.final_distance = r.info.distance;
   rec.final_nose = env.nose_rel_S();
   rec.inside_capture = r.info.inside_capture;
@@ -49,7 +50,8 @@ RunSummary summarize(const std::vector<EpisodeRecord>& records) {
       ++touched;
       first_speed += r.contact.first_speed;
     }
-    s.mean_energy += r.energy;
+    s.mean_thrust_impulse += r.thrust_impulse;
+    s.mean_thrust_energy += r.thrust_energy;
     if (r.success) {
       ++s.docked;
       steps += r.steps;
@@ -68,7 +70,8 @@ RunSummary summarize(const std::vector<EpisodeRecord>& records) {
   for (double& z : s.mean_by_zone) z /= n;
   s.mean_first_contact_speed = touched ? first_speed / touched : std::numeric_limits<double>::quiet_NaN();
   s.mean_arrival_speed = s.docked ? arrival / s.docked : std::numeric_limits<double>::quiet_NaN();
-  s.mean_energy /= n;
+  s.mean_thrust_impulse /= n;
+  s.mean_thrust_energy /= n;
   for (const auto& r : records) s.std_return += (r.ret - s.mean_return) * (r.ret - s.mean_return);
   s.std_return = records.size() > 1 ? std::sqrt(s.std_return / (n - 1)) : 0.0;
   return s;

@@ -13,14 +13,16 @@
 namespace docksim::agents {
 
 struct EpisodeRecord {
-  int index = 0;
+  int run = 0;                // the protocol's run (docksim eval's paper protocol: 0, 1; else 0)
+  int index = 0;              // the episode within its run
   bool success = false;
   EndReason reason = EndReason::kNone;
   int steps = 0;
   double time = 0.0;          // [s] simulated
   double ret = 0.0;           // sum of rewards
   ContactQuality contact;     // contacts (contact_quality.h)
-  double energy = 0.0;        // [N s]
+  double thrust_impulse = 0.0;  // [N s] sum |thrust| dt over thrusters (state.h)
+  double thrust_energy = 0.0;   // [J] work of the thrusts through the water (state.h)
   double final_distance = 0.0;
   Vec3 start_nose = Vec3::Zero();   // [m] nose relative to the goal, station frame, at the start
   Vec3 final_nose = Vec3::Zero();   // [m] the same at the end
@@ -50,7 +52,8 @@ struct RunSummary {
   double mean_first_contact_speed = 0.0;  // [m/s] over episodes with a contact (NaN if none)
   std::array<double, kContactZones> mean_by_zone{};  // onsets per episode, per ContactZone
   double mean_arrival_speed = 0.0;   // [m/s] over docked episodes (NaN if none)
-  double mean_energy = 0.0;          // [N s]
+  double mean_thrust_impulse = 0.0;  // [N s] per episode
+  double mean_thrust_energy = 0.0;   // [J] per episode
 };
 RunSummary summarize(const std::vector<EpisodeRecord>& records);
 

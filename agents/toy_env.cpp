@@ -78,7 +78,7 @@ StepResult PointReachEnv::observe(double reward, bool terminated, bool truncated
   r.info.steps = steps_;
   r.info.distance = std::sqrt(d);
   r.info.inside_region = r.info.distance < def_.goal_radius;
-  r.info.energy = energy_;
+  r.info.thrust_impulse = energy_;
   return r;
 }
 

@@ -39,7 +39,7 @@ class PointReachEnv final : public TrainEnv {
   Rng rng_;
   std::vector<double> p_;
   int steps_ = 0;
-  double energy_ = 0.0;
+  double energy_ = 0.0;  // sum |a| over steps (the toy's "thrust impulse")
   EndReason reason_ = EndReason::kNone;
 };
 

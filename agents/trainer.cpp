@@ -370,7 +370,8 @@ TrainResult train(const RunConfig& cfg, const TrainOptions& o) {
   };
   auto report = [&] {
     if (!o.on_progress || !writer) return;
-    TrainProgress p{step, tc.steps, episodes, wall_before + elapsed(), sps(), 0, 0, last_eval.success_rate};
+    TrainProgress p{step, tc.steps, episodes, wall_before + elapsed(), sps(), 0, 0, last_eval.success_rate,
+                    cfg.algo == "td3" ? cfg.td3.learning_starts : cfg.algo == "sac" ? cfg.sac.learning_starts : 0};
     for (const auto& [r, s] : recent) {
       p.recent_return += r / static_cast<double>(recent.size());
       p.recent_success += s / static_cast<double>(recent.size());

@@ -102,6 +102,8 @@ struct TrainProgress {
   double elapsed_s = 0, steps_per_s = 0;   // steps/s over this process's part of the run
   double recent_return = 0, recent_success = 0;  // over the last recent_episodes episodes
   double eval_success = -1;                // the last evaluation's success rate (-1: none yet)
+  std::int64_t learning_starts = 0;        // the step learning starts at (TD3/SAC: after the random
+                                           // warm-up; PPO: 0): a progress line's rate counts from it
 };
 
 struct TrainOptions {

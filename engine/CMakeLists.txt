@@ -4,6 +4,7 @@ add_library(docksim
   src/io/error.cpp
   src/io/yaml_reader.cpp
   src/io/csv_io.cpp
+  src/io/output_dir.cpp
   src/io/trajectory_io.cpp
   src/vehicle/vehicle.cpp
   src/vehicle/vehicle_yaml.cpp

@@ -25,10 +25,14 @@ add_executable(docksim_tests
   test_vec_env.cpp
   test_thread_pool.cpp
   test_atomic_file.cpp
+  test_output_dir.cpp
+  test_rate_window.cpp
+  test_thrust_energy.cpp
 )
 target_compile_definitions(docksim_tests PRIVATE
   DOCKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DOCKSIM_CLI="$<TARGET_FILE:docksim_cli>")
-target_include_directories(docksim_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)  # internals under test
+target_include_directories(docksim_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/src  # internals under test
+  ${PROJECT_SOURCE_DIR}/tools/docksim)  # the CLI's pure helpers (rate_window.h)
 target_link_libraries(docksim_tests PRIVATE docksim docksim_reference docksim_control nlohmann_json::nlohmann_json
   GTest::gtest_main)
 add_dependencies(docksim_tests docksim_cli)
@@ -50,6 +54,10 @@ add_test(NAME cli_render_tests
   COMMAND ${CMAKE_COMMAND} -E env DOCKSIM=$<TARGET_FILE:docksim_cli>
           bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_render_cli.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_render_tests PROPERTIES LABELS cli)
+add_test(NAME outputs_cli_tests
+  COMMAND ${CMAKE_COMMAND} -E env DOCKSIM=$<TARGET_FILE:docksim_cli>
+          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_outputs_cli.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(outputs_cli_tests PROPERTIES LABELS cli)
 add_test(NAME map_cli_tests
   COMMAND ${CMAKE_COMMAND} -E env DOCKSIM=$<TARGET_FILE:docksim_cli>
           bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_map_cli.sh ${PROJECT_SOURCE_DIR})

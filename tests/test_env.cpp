@@ -194,7 +194,7 @@ TEST(Env, StepRewardIsRecomputableFromTheStep) {
 TEST(Env, BaselineThroughTheApiMatchesDocksimRun) {
   const std::string out = (std::filesystem::temp_directory_path() / "docksim_tests" / "run_api").string();
   const std::string cmd = std::string(DOCKSIM_CLI) + " run " + test::source_path("scenarios/paper-2d.yaml") +
-                          " --episodes 12 --seed 21 --out " + out + " > /dev/null 2>&1";
+                          " --episodes 12 --seed 21 --force --out " + out + " > /dev/null 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   nlohmann::json j = nlohmann::json::parse(std::ifstream(out + "/summary.json"));
   DockingEnv env(shipped("paper-2d"));
@@ -204,7 +204,7 @@ TEST(Env, BaselineThroughTheApiMatchesDocksimRun) {
   const auto s = agents::summarize(recs);
   EXPECT_EQ(j["success_rate"].get<double>(), s.success_rate);
   for (int k = 0; k < 12; ++k) {
-    EXPECT_EQ(j["per_episode"][k]["steps"].get<int>(), recs[k].steps);
-    EXPECT_EQ(j["per_episode"][k]["return"].get<double>(), recs[k].ret);
+    EXPECT_EQ(j["records"][k]["steps"].get<int>(), recs[k].steps);
+    EXPECT_EQ(j["records"][k]["return"].get<double>(), recs[k].ret);
   }
 }

@@ -3,7 +3,7 @@
 
     /usr/bin/python3 tools/baseline_table.py [DOCKSIM] [--out DIR]
 
-Runs `docksim run SCENARIO --episodes 100 --seed 0 --out DIR/<scenario>` (DOCKSIM defaults to
+Runs `docksim run SCENARIO --episodes 100 --seed 0 --out DIR/<scenario> --force` (DOCKSIM defaults to
 build/tools/docksim, DIR to runs/baseline-table) for every scenario below, and prints the
 Markdown table from each summary.json: docked (the scenario's success test: the nose in the
 bore), mean steps to goal, contact onsets per episode by zone, the largest contact impulse.
@@ -35,7 +35,8 @@ def main():
     print("|---|---|---|---|---|")
     for name, what in SCENARIOS:
         d = os.path.join(out, name)
-        subprocess.run([docksim, "run", f"scenarios/{name}.yaml", "--episodes", "100", "--seed", "0", "--out", d],
+        subprocess.run([docksim, "run", f"scenarios/{name}.yaml", "--episodes", "100", "--seed", "0", "--out", d,
+                        "--force"],
                        check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         with open(os.path.join(d, "summary.json")) as f:
             s = json.load(f)

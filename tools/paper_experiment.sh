@@ -15,7 +15,8 @@ train_one() {  # scenario algo seed [steps]
   # finished: the last periodic evaluation is at the last step (policy.npz alone is also written
   # at checkpoints); interrupted: continue from its checkpoint, bit-identically
   [ "$(tail -n 1 "$out/eval_log.csv" 2>/dev/null | cut -d, -f1)" = "$steps" ] && return 0
-  [ -f "$out/checkpoint.npz" ] && resume=(--resume)
+  # (no checkpoint: start afresh, replacing what a training killed before its first one left)
+  if [ -f "$out/checkpoint.npz" ]; then resume=(--resume); else resume=(--force); fi
   "$D" train "scenarios/$1.yaml" --algo "$2" --seed "$3" --steps "$steps" --set train.threads=1 --out "$out" "${resume[@]}" > /dev/null
 }
 if [ "$mode" = train ]; then
@@ -41,12 +42,12 @@ elif [ "$mode" = eval ]; then
   for g in ${GROUPS_TO_EVAL:-paper-2d/ppo paper-2d/sac paper-2d/td3 paper-2d/td3_2e5 paper-2d-anderlini/sac}; do
     if ! ls "$R/$g"/seed_*/policy.npz > /dev/null 2>&1; then echo "$R/$g: not trained, skipped" >&2; continue; fi
     for p in last best; do
-      "$D" eval "$R/$g" --policy $p > /dev/null                                # paper protocol
-      "$D" eval "$R/$g" --policy $p --protocol full --episodes 100 > /dev/null # 100 starts, IQM + 95% CI
+      "$D" eval "$R/$g" --policy $p --force > /dev/null                                # paper protocol
+      "$D" eval "$R/$g" --policy $p --protocol full --episodes 100 --force > /dev/null # 100 starts, IQM + 95% CI
     done
   done
-  "$D" eval baseline --scenario scenarios/paper-2d.yaml --out $R/paper-2d/baseline > /dev/null
-  "$D" eval baseline --scenario scenarios/paper-2d.yaml --protocol full --episodes 100 --out $R/paper-2d/baseline > /dev/null
+  "$D" eval baseline --scenario scenarios/paper-2d.yaml --out $R/paper-2d/baseline --force > /dev/null
+  "$D" eval baseline --scenario scenarios/paper-2d.yaml --protocol full --episodes 100 --out $R/paper-2d/baseline --force > /dev/null
 else
   echo "usage: tools/paper_experiment.sh train|eval [DOCKSIM]" >&2
   exit 2

@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "docksim/csv_io.h"
+#include "episode_json.h"
 #include "npz.h"
 #include "sweep/cell_claim.h"
 #include "sweep/shell.h"
@@ -80,7 +81,8 @@ AggregateResult aggregate_sweep(const SweepSpec& spec, const std::vector<Cell>& 
   // ---- every finished run, one row each -----------------------------------------------------
   {
     std::string csv = "scenario,algorithm,config,method,seed,episodes,docked,success_rate,mean_steps_to_goal,"
-                      "mean_return,std_return,mean_contacts,mean_energy_Ns,training_episodes,wall_time_s\n";
+                      "mean_return,std_return,mean_contacts,mean_thrust_impulse_Ns,mean_thrust_energy_J,training_episodes,"
+                      "wall_time_s\n";
     for (const auto& c : cells) {
       const std::string method = spec.configs.size() == 1 ? c.algo : c.algo + "-" + c.config;
       const json& e = j["per_task"][c.scenario][method];
@@ -90,10 +92,13 @@ AggregateResult aggregate_sweep(const SweepSpec& spec, const std::vector<Cell>& 
       const auto k = static_cast<std::size_t>(it - ss.begin());
       std::ifstream in(fs::path(c.dir(out)) / spec.eval.json_name());
       const json r = json::parse(in).at("runs").at(0);
-      auto f = [&](const char* key) { return r.contains(key) && r[key].is_number() ? format_double(r[key].get<double>()) : ""; };
-      csv += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", c.scenario, c.algo, c.config, method, c.seed,
+      auto f = [&](const char* key) {  // older eval files: the old names (episode_json.h)
+        const json* v = agents::field_of(r, key);
+        return v && v->is_number() ? format_double(v->get<double>()) : "";
+      };
+      csv += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", c.scenario, c.algo, c.config, method, c.seed,
                          f("episodes"), f("docked"), f("success_rate"), f("mean_steps_to_goal"), f("mean_return"),
-                         f("std_return"), f("mean_contacts"), f("mean_energy_Ns"),
+                         f("std_return"), f("mean_contacts"), f("mean_thrust_impulse_Ns"), f("mean_thrust_energy_J"),
                          e["training_episodes"][k].get<int>(),
                          e["wall_time_s"][k].is_number() ? format_double(e["wall_time_s"][k].get<double>()) : "");
     }

@@ -273,7 +273,9 @@ std::vector<std::string> train_args(const Cell& c, const std::string& run_dir, b
   if (!c.config_file.empty()) a.insert(a.end(), {"--config", c.config_file});
   for (const auto& s : c.sets) a.insert(a.end(), {"--set", s});
   a.insert(a.end(), {"--out", run_dir});
-  if (resume) a.push_back("--resume");
+  // Not resumed: start afresh, replacing what a training killed before its first checkpoint left
+  // (train keeps the cell's own files, cmd_train.cpp).
+  a.push_back(resume ? "--resume" : "--force");
   return a;
 }
 
@@ -282,6 +284,7 @@ std::vector<std::string> eval_args(const EvalSpec& e, const std::string& run_dir
   if (e.protocol == "full") a.insert(a.end(), {"--episodes", std::to_string(e.episodes)});
   if (e.policy == "best") a.insert(a.end(), {"--policy", "best"});
   if (e.seed) a.insert(a.end(), {"--seed", std::to_string(*e.seed)});
+  a.push_back("--force");  // a cell is evaluated again only when its eval file is missing or incomplete
   return a;
 }
 

@@ -158,10 +158,13 @@ def train(
     config: str | Path | None = None,
     set: dict[str, Any] | None = None,
     resume: bool = False,
+    force: bool = False,
     quiet: bool = True,
 ) -> TrainResult:
     """``docksim train SCENARIO --algo ALGO [--steps N] --seed S [--out DIR] [--config FILE]
-    [--set key=value ...] [--resume]``; returns the run directory's files, parsed."""
+    [--set key=value ...] [--resume | --force]``; returns the run directory's files, parsed. An
+    existing run directory is continued with ``resume=True`` or replaced with ``force=True``
+    (else the CLI refuses it: docs/outputs.md)."""
     args = ["train", scenario_path(scenario), "--algo", algo, "--seed", str(int(seed))]
     if steps is not None:
         args += ["--steps", str(int(steps))]
@@ -173,6 +176,8 @@ def train(
         args += ["--set", f"{k}={str(v).lower() if isinstance(v, bool) else v}"]
     if resume:
         args.append("--resume")
+    if force:
+        args.append("--force")
     stdout = _run_cli(args, quiet)
     run_dir = Path(out) if out is not None else None
     for line in stdout.splitlines():  # "wrote DIR/{policy.npz,...}"
@@ -200,11 +205,14 @@ def evaluate(
     seed: int | None = None,
     policy: str = "last",
     out: str | Path | None = None,
+    force: bool = False,
     quiet: bool = True,
 ) -> dict[str, Any]:
     """``docksim eval RUNS... [--scenario S] [--protocol paper|full] [--episodes N] [--seed S]
-    [--policy last|best] --out DIR``: run directories, policy files or "baseline". Returns the
-    eval JSON (``runs``: one summary per policy, ``aggregate``: IQM and 95% CI over several)."""
+    [--policy last|best] --out DIR [--force]``: run directories, policy files or "baseline".
+    Returns the eval JSON (``runs``: one summary per policy, ``aggregate``: IQM and 95% CI over
+    several; records as docs/outputs.md). An earlier evaluation's files are replaced only with
+    ``force=True``."""
     items = [runs] if isinstance(runs, (str, Path)) else list(runs)
     with tempfile.TemporaryDirectory(prefix="docksim-eval-") as tmp:
         out_dir = Path(out) if out is not None else Path(tmp)
@@ -215,6 +223,8 @@ def evaluate(
             args += ["--episodes", str(int(episodes))]
         if seed is not None:
             args += ["--seed", str(int(seed))]
+        if force:
+            args.append("--force")
         _run_cli(args, quiet)
         stem = ("eval" if protocol == "paper" else "eval_full") + ("_best" if policy == "best" else "")
         # One run directory: the CLI writes into it; anything else: the aggregate in out_dir.

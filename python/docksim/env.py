@@ -58,7 +58,8 @@ class DockingEnv(EnvBase):
     the C++ bounds (``observation_names`` / ``action_names`` name each entry); actions outside
     [-1, 1] are clipped, NaN or wrongly shaped ones raise ValueError. ``info`` is a dict: success,
     reason, steps, distance, inside_region, inside_capture, held_steps, arrival_speed (in the
-    success pose only), energy, contact {...} and reward_terms {name: value}."""
+    success pose only), thrust_impulse [N s], thrust_energy [J], contact {...} and reward_terms
+    {name: value} (docs/outputs.md)."""
 
     metadata = {"render_modes": RENDER_MODES, "render_fps": 2.0}
 

@@ -94,7 +94,8 @@ py::dict info_dict(const StepInfo& info) {
   d["inside_capture"] = info.inside_capture;
   d["held_steps"] = info.held_steps;
   if (std::isfinite(info.arrival_speed) && info.held_steps > 0) d["arrival_speed"] = info.arrival_speed;
-  d["energy"] = info.energy;
+  d["thrust_impulse"] = info.thrust_impulse;  // [N s]
+  d["thrust_energy"] = info.thrust_energy;    // [J]
   py::dict contact;
   contact["onsets"] = info.contact.onsets;
   contact["time_s"] = info.contact.time_s;

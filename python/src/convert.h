@@ -32,7 +32,8 @@ void read_actions(py::handle actions, int n, const Box& space, std::vector<std::
 
 // The info dictionary of one step (env.h StepInfo): success, reason ("none" while the episode
 // goes on, else docked, left_workspace, collision, diverged, time_limit), steps, distance,
-// inside_region, inside_capture, held_steps, arrival_speed (only in the success pose), energy,
+// inside_region, inside_capture, held_steps, arrival_speed (only in the success pose),
+// thrust_impulse [N s] and thrust_energy [J] (docs/outputs.md),
 // contact {onsets, time_s, max_impulse, first_speed (only after a contact), by_zone {...}},
 // reward_terms {name: value}. No NaN values: a value that is not defined is left out.
 py::dict info_dict(const StepInfo& info);

@@ -128,7 +128,8 @@ class InfoBatch {
     put<std::int64_t>(d, "held_steps", [](const StepInfo& i) { return i.held_steps; });
     put<double>(d, "arrival_speed", [](const StepInfo& i) { return i.arrival_speed; },
                 [](const StepInfo& i) { return std::isfinite(i.arrival_speed) && i.held_steps > 0; });
-    put<double>(d, "energy", [](const StepInfo& i) { return i.energy; });
+    put<double>(d, "thrust_impulse", [](const StepInfo& i) { return i.thrust_impulse; });
+    put<double>(d, "thrust_energy", [](const StepInfo& i) { return i.thrust_energy; });
 
     py::dict contact;
     put<std::int64_t>(contact, "onsets", [](const StepInfo& i) { return i.contact.onsets; });

@@ -46,7 +46,9 @@ TEST(RlCli, TrainResumeEvalAndRunAPolicy) {
                 "step,episodes,success_rate,mean_return,std_return,mean_steps_to_goal,mean_length\n"), 0u);
 
   EXPECT_EQ(run(train + " --steps 300", dir), 2) << "a second run over the first without --resume";
-  EXPECT_NE(read_text(dir / "err.txt").find("already holds a training run"), std::string::npos);
+  EXPECT_NE(read_text(dir / "err.txt").find("the directory exists and is not empty: give --force to replace it whole, "
+                                            "--resume to continue the training it holds"),
+            std::string::npos) << read_text(dir / "err.txt");
   ASSERT_EQ(run(train + " --steps 300 --resume", dir), 0) << read_text(dir / "err.txt");
   EXPECT_EQ(Archive::load(dir / "run/checkpoint.npz").meta["trainer"]["step"], 300);
   EXPECT_NE(read_text(dir / "out.txt").find("300 steps"), std::string::npos) << read_text(dir / "out.txt");
@@ -88,7 +90,7 @@ TEST(RlCli, EvalOfTheBaselineMatchesDocksimRun) {
       << read_text(dir / "err.txt");
   ASSERT_EQ(run("run " + scenario + " --episodes 3 --out " + (dir / "run"), dir), 0) << read_text(dir / "err.txt");
   const auto e = nlohmann::json::parse(read_text(dir / "eval/eval_full.json"))["runs"][0];
-  const auto r = nlohmann::json::parse(read_text(dir / "run/summary.json"))["per_episode"];
+  const auto r = nlohmann::json::parse(read_text(dir / "run/summary.json"))["records"];
   EXPECT_EQ(e["algorithm"], "baseline");
   ASSERT_EQ(e["records"].size(), 3u);
   ASSERT_EQ(r.size(), 3u);
@@ -96,6 +98,7 @@ TEST(RlCli, EvalOfTheBaselineMatchesDocksimRun) {
     EXPECT_EQ(e["records"][k]["steps"], r[k]["steps"]) << k;
     EXPECT_EQ(e["records"][k]["return"], r[k]["return"]) << k;
     EXPECT_EQ(e["records"][k]["success"], r[k]["success"]) << k;
+    EXPECT_EQ(e["records"][k], r[k]) << k;  // one schema (docs/outputs.md): the same record, key for key
   }
   EXPECT_EQ(run("eval baseline", dir), 2) << "the baseline without --scenario";
   EXPECT_NE(read_text(dir / "err.txt").find("give --scenario"), std::string::npos) << read_text(dir / "err.txt");

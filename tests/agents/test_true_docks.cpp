@@ -37,7 +37,7 @@ RunCheck run_and_check(const std::string& args, const TempDir& dir, bool six_dof
   EXPECT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 0) << read_text(dir / "err.txt");
   const nlohmann::json j = nlohmann::json::parse(std::ifstream(out + "/summary.json"));
   RunCheck c;
-  for (const auto& e : j["per_episode"]) {
+  for (const auto& e : j["records"]) {
     const int k = e["episode"].get<int>();
     const CsvTable t = read_numeric_csv(fmt::format("{}/episodes/episode_{:03d}.csv", out, k));
     auto col = [&](const char* name) {

@@ -48,7 +48,7 @@ def test_reset_and_step_types_dtypes_and_shapes():
     assert type(reward) is float and type(terminated) is bool and type(truncated) is bool
     assert info["steps"] == 1
     assert set(info) >= {"success", "reason", "distance", "inside_region", "inside_capture", "held_steps",
-                         "energy", "contact", "reward_terms"}
+                         "thrust_impulse", "thrust_energy", "contact", "reward_terms"}
     assert set(info["contact"]["by_zone"]) == {"outside", "mouth", "cone", "bore", "map"}
     assert sum(info["reward_terms"].values()) == pytest.approx(reward, abs=1e-9)
     state = env.state

@@ -109,7 +109,7 @@ def test_infos_are_dicts_of_arrays_with_masks():
     envs = docksim.make_vec("paper-2d", 4)
     _, infos = envs.reset(seed=0)
     _, _, _, _, infos = envs.step(np.zeros((4, 3)))
-    for key in ["success", "steps", "distance", "energy", "held_steps", "inside_capture"]:
+    for key in ["success", "steps", "distance", "thrust_impulse", "thrust_energy", "held_steps", "inside_capture"]:
         assert isinstance(infos[key], np.ndarray) and infos[key].shape == (4,), key
         assert infos[f"_{key}"].dtype == np.bool_ and infos[f"_{key}"].all(), key
     assert infos["steps"].dtype == np.int64 and infos["distance"].dtype == np.float64

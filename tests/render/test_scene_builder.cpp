@@ -233,8 +233,8 @@ TEST(SceneBuilder, RunDirectoriesListEpisodesWithTheirSummary) {
                                << wandering_csv();
   std::ofstream(dir / "episodes" / "notes.txt") << "ignored";
   std::ofstream(dir / "summary.json")
-      << R"({"scenario": ")" + kScenarios + R"(paper-2d.yaml", "per_episode": [
-            {"episode": 0, "success": true}, {"episode": 10, "success": false}]})";
+      << R"({"scenario": ")" + kScenarios + R"(paper-2d.yaml", "records": [
+            {"episode": 0, "success": true}, {"episode": 2}, {"episode": 10, "success": false}]})";
   const RunListing run = list_run(dir.string());
   EXPECT_EQ(run.episodes, (std::vector<int>{0, 2, 10}));
   EXPECT_EQ(run.scenario_file, kScenarios + "paper-2d.yaml");
@@ -246,6 +246,13 @@ TEST(SceneBuilder, RunDirectoriesListEpisodesWithTheirSummary) {
   EXPECT_EQ(trajs[2].episode, 10);
   EXPECT_TRUE(trajectory_docked(trajs[0], paper_2d()));   // the summary says so
   EXPECT_FALSE(trajectory_docked(trajs[1], paper_2d()));  // from the file: far from the goal
+  // A file the summary does not list is an older run's (stale): not counted. Older summaries
+  // name the records "per_episode".
+  std::ofstream(dir / "summary.json")
+      << R"({"per_episode": [{"episode": 0, "success": true}, {"episode": 10, "success": false}]})";
+  EXPECT_EQ(list_run(dir.string()).episodes, (std::vector<int>{0, 10}));
+  std::ofstream(dir / "summary.json") << R"({"records": [{"episode": 5, "success": true}]})";
+  EXPECT_THROW(list_run(dir.string()), LoadError);  // lists none of the files
   std::ofstream(dir / "summary.json") << "{ not json";
   EXPECT_THROW(list_run(dir.string()), LoadError);
 }

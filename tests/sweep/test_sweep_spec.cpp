@@ -79,7 +79,8 @@ eval: {protocol: full, episodes: 7, policy: best, seed: 11}
                                       "--config", cells[1].config_file, "--set", "train.threads=1", "--set",
                                       "train.eval_every=100", "--out", "R", "--resume"}));
   EXPECT_EQ(eval_args(s.eval, "R"), (std::vector<std::string>{"eval", "R", "--protocol", "full", "--episodes", "7",
-                                                               "--policy", "best", "--seed", "11"}));
+                                                               "--policy", "best", "--seed", "11", "--force"}));
+  EXPECT_EQ(train_args(cells[1], "R", false).back(), "--force");  // afresh: what a killed training left is replaced
   EXPECT_EQ(s.eval.json_name(), "eval_full_best.json");
   EXPECT_EQ(cells[1].spec_json(s.eval)["eval"]["episodes"], 7);
 }

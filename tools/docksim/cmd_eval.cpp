@@ -2,7 +2,7 @@
 //   paper protocol: 2 runs × 5 episodes (run r starts from seed + r and continues), as the
 //                   paper's Tables II–IV; full protocol: --episodes N from one seed.
 // Per policy: docked, success rate, mean steps to goal over docked episodes, return mean ± std,
-// energy. Over several policies (seeds): the interquartile mean of each per-run figure with a
+// thrust impulse and energy (docs/outputs.md has every field of the JSON). Over several policies (seeds): the interquartile mean of each per-run figure with a
 // 95% bootstrap confidence interval (agents/eval_stats.h, rliable style). Writes eval.json and
 // eval.md (paper protocol; eval_full.json / eval_full.md for the full one) into each run
 // directory, and the aggregate into --out (default: the directory of seed_* runs given).
@@ -24,6 +24,7 @@
 #include "eval_stats.h"
 #include "controllers.h"
 #include "policy_file.h"
+#include "policy_scenario.h"
 #include "rollout.h"
 
 namespace docksim::cli {
@@ -40,6 +41,7 @@ struct EvalOptions {
   std::optional<std::uint64_t> seed;
   int bootstrap = 10000;
   std::string which = "last";  // policy.npz or policy_best.npz of run directories
+  bool force = false;          // overwrite earlier eval outputs
 };
 
 struct PolicyRef {
@@ -77,8 +79,6 @@ json summary_json(const PolicyEval& e) {
   json eps = json::array();
   for (const auto& r : e.records) {
     json rec = agents::episode_json(r);
-    rec["run"] = r.index / 1000;
-    rec["episode"] = r.index % 1000;
     eps.push_back(std::move(rec));
   }
   json j = {{"policy", e.ref.policy}, {"label", e.ref.label}, {"algorithm", e.algorithm}};
@@ -89,17 +89,17 @@ json summary_json(const PolicyEval& e) {
 
 std::string table(const std::vector<PolicyEval>& evals, const json* agg) {
   std::string md = "| policy | algorithm | docked | success rate | steps to goal | return (mean ± std) | contacts per "
-                   "episode (outside / inside) | largest impulse [N s] | energy [N s] |\n"
-                   "|---|---|---|---|---|---|---|---|---|\n";
+                   "episode (outside / inside) | largest impulse [N s] | thrust impulse [N s] | thrust energy [J] |\n"
+                   "|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& e : evals)
-    md += fmt::format("| {} | {} | {}/{} | {}% | {} | {} ± {} | {} ({} / {}) | {} | {} |\n", e.ref.label, e.algorithm,
+    md += fmt::format("| {} | {} | {}/{} | {}% | {} | {} ± {} | {} ({} / {}) | {} | {} | {} |\n", e.ref.label, e.algorithm,
                       e.s.docked, e.s.episodes, num(100 * e.s.success_rate), num(e.s.mean_steps_to_goal),
                       num(e.s.mean_return), num(e.s.std_return), num(e.s.mean_contacts, 2),
                       num(e.s.mean_by_zone[static_cast<std::size_t>(ContactZone::kOutside)], 2),
                       num(e.s.mean_by_zone[static_cast<std::size_t>(ContactZone::kMouth)] +
                               e.s.mean_by_zone[static_cast<std::size_t>(ContactZone::kCone)] +
                               e.s.mean_by_zone[static_cast<std::size_t>(ContactZone::kBore)], 2),
-                      num(e.s.max_impulse, 2), num(e.s.mean_energy));
+                      num(e.s.max_impulse, 2), num(e.s.mean_thrust_impulse), num(e.s.mean_thrust_energy));
   if (agg) {
     auto cell = [&](const char* k, double scale, const char* unit) {
       const json& c = (*agg)[k];
@@ -107,9 +107,10 @@ std::string table(const std::vector<PolicyEval>& evals, const json* agg) {
       return fmt::format("{}{} [{}, {}]", num(scale * c["iqm"].get<double>()), unit,
                          num(scale * c["ci_low"].get<double>()), num(scale * c["ci_high"].get<double>()));
     };
-    md += fmt::format("| **IQM [95% CI], {} runs** | | | {} | {} | {} | {} | | {} |\n", evals.size(),
+    md += fmt::format("| **IQM [95% CI], {} runs** | | | {} | {} | {} | {} | | {} | {} |\n", evals.size(),
                       cell("success_rate", 100, "%"), cell("mean_steps_to_goal", 1, ""), cell("mean_return", 1, ""),
-                      cell("mean_contacts", 1, ""), cell("mean_energy_Ns", 1, ""));
+                      cell("mean_contacts", 1, ""), cell("mean_thrust_impulse_Ns", 1, ""),
+                      cell("mean_thrust_energy_J", 1, ""));
   }
   return md;
 }
@@ -143,12 +144,24 @@ int eval(const EvalOptions& o) {
   if (scenario_path.empty()) {
     if (is_baseline(refs[0].policy))
       throw std::invalid_argument("the baseline needs a scenario: give --scenario");
-    scenario_path = agents::load_policy(refs[0].policy).scenario_file;
-    if (scenario_path.empty() || !fs::is_regular_file(scenario_path))
-      throw LoadError({refs[0].policy, 0, 0}, "scenario", "the policy's scenario file is not available: give --scenario");
+    scenario_path = agents::find_policy_scenario(agents::load_policy(refs[0].policy), refs[0].policy);
   }
   auto scenario = std::make_shared<const ScenarioDef>(load_scenario(scenario_path));
   const std::uint64_t seed = o.seed.value_or(scenario->seed);
+  const std::string stem = std::string(o.protocol == "paper" ? "eval" : "eval_full") + (o.which == "best" ? "_best" : "");
+  const std::string out = !o.out.empty() ? o.out : group_dir;
+  const bool write_group = !out.empty() && (refs.size() > 1 || refs[0].run_dir.empty());
+  {  // an earlier evaluation's files are kept unless --force (before anything is evaluated)
+    std::vector<std::string> dirs;
+    for (const auto& r : refs)
+      if (!r.run_dir.empty()) dirs.push_back(r.run_dir);
+    if (write_group) dirs.push_back(out);
+    for (const auto& d : dirs)
+      for (const char* ext : {".json", ".md"})
+        if (const fs::path f = fs::path(d) / (stem + ext); !o.force && fs::exists(f))
+          throw std::invalid_argument(fmt::format("{}: an earlier evaluation's output: give --force to replace it{}",
+                                                  f.string(), o.out.empty() ? "" : ", or choose another --out"));
+  }
   const int runs = o.protocol == "paper" ? 2 : 1, per_run = o.protocol == "paper" ? 5 : o.episodes;
   const std::string protocol = o.protocol == "paper" ? "paper (2 runs x 5 episodes, deterministic policy)"
                                                      : fmt::format("full ({} episodes, deterministic policy)", per_run);
@@ -163,7 +176,8 @@ int eval(const EvalOptions& o) {
     for (int r = 0; r < runs; ++r)
       for (int k = 0; k < per_run; ++k) {
         auto rec = agents::run_episode(env, *controller, k == 0 ? std::optional<std::uint64_t>(seed + r) : std::nullopt);
-        rec.index = 1000 * r + k;
+        rec.run = r;
+        rec.index = k;
         e.records.push_back(rec);
       }
     e.s = agents::summarize(e.records);
@@ -186,14 +200,14 @@ int eval(const EvalOptions& o) {
            {"success_rate", ci([](const agents::RunSummary& s) { return s.success_rate; }, 1)},
            {"mean_steps_to_goal", ci([](const agents::RunSummary& s) { return s.mean_steps_to_goal; }, 2)},
            {"mean_return", ci([](const agents::RunSummary& s) { return s.mean_return; }, 3)},
-           {"mean_energy_Ns", ci([](const agents::RunSummary& s) { return s.mean_energy; }, 4)},
+           {"mean_thrust_impulse_Ns", ci([](const agents::RunSummary& s) { return s.mean_thrust_impulse; }, 4)},
            {"mean_contacts", ci([](const agents::RunSummary& s) { return s.mean_contacts; }, 5)},
+           {"mean_thrust_energy_J", ci([](const agents::RunSummary& s) { return s.mean_thrust_energy; }, 6)},
            {"bootstrap", {{"reps", o.bootstrap}, {"confidence", 0.95}, {"seed", seed},
                           {"method", "percentile bootstrap of the IQM, runs resampled with replacement "
                                      "(rliable's stratified bootstrap with one task)"}}}};
   }
   const json base = {{"scenario", scenario->file}, {"protocol", o.protocol}, {"seed", seed}};
-  const std::string stem = std::string(o.protocol == "paper" ? "eval" : "eval_full") + (o.which == "best" ? "_best" : "");
   const std::string title = fmt::format("docksim eval: {} ({}), protocol {}, seed {}\n\n", scenario->name,
                                         scenario->file, protocol, seed);
   for (const auto& e : evals)
@@ -204,8 +218,7 @@ int eval(const EvalOptions& o) {
     }
   const std::string md = title + table(evals, agg.is_null() ? nullptr : &agg);
   std::printf("%s", md.c_str());
-  const std::string out = !o.out.empty() ? o.out : group_dir;
-  if (!out.empty() && (evals.size() > 1 || evals[0].ref.run_dir.empty())) {
+  if (write_group) {
     json j = base;
     j["runs"] = json::array();
     for (const auto& e : evals) j["runs"].push_back(summary_json(e));
@@ -232,6 +245,7 @@ Action add_eval(CLI::App& app) {
   app.add_option("--policy", o->which,
                  "Of a run directory: last (policy.npz) or best (policy_best.npz, the best periodic evaluation; "
                  "outputs eval*_best.*)")->capture_default_str();
+  app.add_flag("--force", o->force, "Replace the eval*.json / eval*.md an earlier evaluation left (else refused)");
   return [o] { return eval(*o); };
 }
 

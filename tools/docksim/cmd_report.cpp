@@ -18,7 +18,9 @@
 #include "commands.h"
 #include "docksim/csv_io.h"
 #include "docksim/error.h"
+#include "docksim/output_dir.h"
 #include "docksim/scene_builder.h"
+#include "episode_json.h"
 
 namespace docksim::cli {
 
@@ -32,13 +34,15 @@ struct ReportOptions {
   std::string out;
   std::string scenario;
   int max_snapshots = 60;
+  bool force = false;
 };
 
 // ---- summary.json access: missing or null values print as "n/a" ----
 
-std::optional<double> number(const json& j, const char* key) {
-  if (!j.is_object() || !j.contains(key) || !j[key].is_number()) return std::nullopt;
-  return j[key].get<double>();
+std::optional<double> number(const json& j, const char* key) {  // older names too (agents::field_of)
+  const json* v = agents::field_of(j, key);
+  if (!v || !v->is_number()) return std::nullopt;
+  return v->get<double>();
 }
 
 std::string text(const json& j, const char* key, const std::string& fallback = "n/a") {
@@ -133,13 +137,16 @@ void write_results(std::ostream& md, const json& s) {
                     fixed(number(s, "max_impulse_Ns"), 2), fixed(number(s, "mean_max_impulse_Ns"), 2));
   md << fmt::format("| speed at first contact | {} m/s |\n", fixed(number(s, "mean_first_contact_speed_mps"), 2));
   md << fmt::format("| arrival speed (docked episodes) | {} m/s |\n", fixed(number(s, "mean_arrival_speed_mps"), 2));
-  md << fmt::format("| energy (Σ\\|thrust\\| dt) | {} N s per episode |\n\n",
-                    fixed(number(s, "mean_energy_Ns"), 1));
-  if (!s.contains("per_episode") || !s["per_episode"].is_array()) return;
-  md << "| episode | end | steps | time [s] | return | contacts (outside / inside) | time in contact [s] | largest "
-        "impulse [N s] | nose at the end (x, y) [m] | energy [N s] |\n"
-        "|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
-  for (const auto& e : s["per_episode"]) {
+  md << fmt::format("| thrust impulse (Σ\\|thrust\\| dt) | {} N s per episode |\n",
+                    fixed(number(s, "mean_thrust_impulse_Ns"), 1));
+  md << fmt::format("| thrust energy (work through the water) | {} J per episode |\n\n",
+                    fixed(number(s, "mean_thrust_energy_J"), 1));
+  const json* records = agents::records_of(s);
+  if (!records) return;
+  md << "| episode | reason | steps | time [s] | return | contacts (outside / inside) | time in contact [s] | largest "
+        "impulse [N s] | nose at the end (x, y) [m] | thrust impulse [N s] | thrust energy [J] |\n"
+        "|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  for (const auto& e : *records) {
     std::optional<double> inside;
     if (number(e, "contacts_mouth") && number(e, "contacts_cone") && number(e, "contacts_bore"))
       inside = *number(e, "contacts_mouth") + *number(e, "contacts_cone") + *number(e, "contacts_bore");
@@ -147,11 +154,12 @@ void write_results(std::ostream& md, const json& s) {
     if (e.contains("final_nose_m") && e["final_nose_m"].is_array() && e["final_nose_m"].size() == 3 &&
         e["final_nose_m"][0].is_number() && e["final_nose_m"][1].is_number())
       nose = fmt::format("{:.2f}, {:.2f}", e["final_nose_m"][0].get<double>(), e["final_nose_m"][1].get<double>());
-    md << fmt::format("| {} | {} | {} | {} | {} | {} ({} / {}) | {} | {} | {} | {} |\n", text(e, "episode"),
+    md << fmt::format("| {} | {} | {} | {} | {} | {} ({} / {}) | {} | {} | {} | {} | {} |\n", text(e, "episode"),
                       text(e, "reason"), fixed(number(e, "steps"), 0), fixed(number(e, "time_s"), 1),
                       fixed(number(e, "return"), 1), fixed(number(e, "contacts"), 0),
                       fixed(number(e, "contacts_outside"), 0), fixed(inside, 0), fixed(number(e, "contact_time_s"), 2),
-                      fixed(number(e, "max_impulse_Ns"), 2), nose, fixed(number(e, "energy_Ns"), 1));
+                      fixed(number(e, "max_impulse_Ns"), 2), nose, fixed(number(e, "thrust_impulse_Ns"), 1),
+                      fixed(number(e, "thrust_energy_J"), 1));
   }
   md << "\n";
 }
@@ -160,8 +168,8 @@ void write_results(std::ostream& md, const json& s) {
 void write_snapshot_grid(std::ostream& md, const std::vector<TrajectoryData>& trajs,
                          const ScenarioDef& scenario, const json& summary, std::size_t shown) {
   std::map<int, std::string> reason;
-  if (summary.contains("per_episode") && summary["per_episode"].is_array())
-    for (const auto& e : summary["per_episode"])
+  if (const json* records = agents::records_of(summary))
+    for (const auto& e : *records)
       if (number(e, "episode")) reason[int(*number(e, "episode"))] = text(e, "reason", "");
   for (std::size_t row = 0; row < shown; row += 3) {
     std::string head = "|", rule = "|", pics = "|";
@@ -236,6 +244,17 @@ int report_command(const ReportOptions& o) {
     throw std::invalid_argument(fmt::format("--max-snapshots must be >= 0 (got {})", o.max_snapshots));
   std::error_code ec;
   if (!fs::is_directory(o.run, ec)) throw LoadError({o.run, 0, 0}, "", "not a directory (expected a run directory)");
+  // --out: a report directory of its own, refused when occupied unless --force, which replaces
+  // it whole at the end (output_dir.h); without it (or naming the run directory) report.md and
+  // figures/ go into the run directory.
+  const fs::path run_abs = fs::weakly_canonical(fs::absolute(o.run), ec);
+  const bool own_dir = !o.out.empty() && fs::weakly_canonical(fs::absolute(o.out), ec) != run_abs;
+  if (own_dir) {
+    const std::string rel = run_abs.lexically_relative(fs::weakly_canonical(fs::absolute(o.out), ec)).string();
+    if (!rel.empty() && rel.rfind("..", 0) != 0)
+      throw std::invalid_argument(fmt::format("--out {}: holds the run directory {}: choose another --out", o.out, o.run));
+    check_output_dir(o.out, {}, o.force);
+  }
   // What the directory holds: episodes (run/eval), a summary, training logs.
   std::optional<RunListing> run;
   if (fs::is_directory(fs::path(o.run) / "episodes", ec)) run = list_run(o.run);
@@ -253,7 +272,9 @@ int report_command(const ReportOptions& o) {
   std::optional<ScenarioDef> scenario;
   if (!scenario_file.empty()) scenario = load_scenario(scenario_file);
   const std::vector<TrajectoryData> trajs = run ? read_run(*run, *scenario) : std::vector<TrajectoryData>{};
-  const std::string out = o.out.empty() ? o.run : o.out;
+  std::optional<StagedDir> staged;
+  if (own_dir) staged.emplace(o.out);
+  const std::string out = staged ? staged->path() : o.run;
   const fs::path figures = fs::path(out) / "figures";
   fs::create_directories(figures);
 
@@ -319,8 +340,9 @@ int report_command(const ReportOptions& o) {
     write_snapshot_grid(md, trajs, *scenario, summary, shown);
   }
   file.commit();
+  if (staged) staged->commit();
 
-  const std::string abs = fs::absolute(out).lexically_normal().string();
+  const std::string abs = fs::absolute(own_dir ? o.out : o.run).lexically_normal().string();
   std::printf("wrote %s/report.md and %zu figures in %s/figures/\n", abs.c_str(),
               (run ? shown + 2 : 0) + (curves_error.empty() && !logs.empty()), abs.c_str());
   if (!curves_error.empty()) {
@@ -337,6 +359,7 @@ Action add_report(CLI::App& app) {
   app.add_option("run", o->run, "Run directory: episodes from run/eval, train logs from train (either or both)")
       ->required();
   app.add_option("--out", o->out, "Report directory (default: the run directory)");
+  app.add_flag("--force", o->force, "Replace --out whole if it exists and is not empty (a docksim output directory only)");
   app.add_option("--scenario", o->scenario, "Scenario file (default: the one summary.json or config.json names)");
   app.add_option("--max-snapshots", o->max_snapshots, "Per-episode pictures at most")->capture_default_str();
   return [o] { return report_command(*o); };

@@ -8,6 +8,7 @@
 #include "commands.h"
 #include "controllers.h"
 #include "docksim/error.h"
+#include "docksim/output_dir.h"
 #include "docksim/scene_builder.h"
 #include "progress.h"
 #include "rollout.h"
@@ -24,18 +25,20 @@ struct RunOptions {
   std::optional<std::uint64_t> seed;
   std::string out;
   bool snapshots = false;
+  bool force = false;
 };
 
 void print_table(const std::vector<agents::EpisodeRecord>& recs, const agents::RunSummary& s) {
   auto f1 = [](double v) { return std::isfinite(v) ? fmt::format("{:.2f}", v) : std::string("-"); };
   if (recs.size() <= 20) {
-    std::printf("%-8s %-15s %6s %8s %10s %8s %8s %10s %10s %10s\n", "episode", "end", "steps", "time[s]", "return",
-                "contacts", "out/in", "touch[s]", "max[Ns]", "energy[Ns]");
+    std::printf("%-8s %-15s %6s %8s %10s %8s %8s %10s %10s %11s %10s\n", "episode", "reason", "steps", "time[s]",
+                "return", "contacts", "out/in", "touch[s]", "max[Ns]", "thrust[Ns]", "thrust[J]");
     for (const auto& r : recs)
-      std::printf("%-8d %-15s %6d %8.1f %10.1f %8d %8s %10.2f %10.2f %10.1f\n", r.index, to_string(r.reason), r.steps,
+      std::printf("%-8d %-15s %6d %8.1f %10.1f %8d %8s %10.2f %10.2f %11.1f %10.1f\n", r.index, to_string(r.reason), r.steps,
                   r.time, r.ret, r.contact.onsets,
                   fmt::format("{}/{}", r.contact.zone(ContactZone::kOutside), r.contact.inside()).c_str(),
-                  r.contact.time_s, r.contact.max_impulse, r.energy);
+                  r.contact.time_s, r.contact.max_impulse, r.thrust_impulse,
+                  r.thrust_energy);
   }
   std::printf("\n%-26s %d/%d (%.1f%%)\n", "docked", s.docked, s.episodes, 100.0 * s.success_rate);
   std::printf("%-26s %.1f steps (%.1f s)\n", "mean steps to goal", s.mean_steps_to_goal, s.mean_time_to_goal);
@@ -50,7 +53,9 @@ void print_table(const std::vector<agents::EpisodeRecord>& recs, const agents::R
               s.max_impulse, s.mean_max_impulse);
   std::printf("%-26s %s m/s (mean over episodes with a contact)\n", "speed at first contact",
               f1(s.mean_first_contact_speed).c_str());
-  std::printf("%-26s %.1f N s per episode\n", "energy (sum |T| dt)", s.mean_energy);
+  std::printf("%-26s %.1f N s per episode\n", "thrust impulse (sum|T|dt)", s.mean_thrust_impulse);
+  std::printf("%-26s %.1f J per episode (work of the thrusts through the water)\n", "thrust energy",
+              s.mean_thrust_energy);
 }
 
 int run(const RunOptions& o) {
@@ -60,7 +65,12 @@ int run(const RunOptions& o) {
   DockingEnv env(scenario);
   auto controller = make_controller(o.controller, env);
   const std::uint64_t seed = o.seed.value_or(scenario->seed);
-  RunWriter writer(o.out.empty() ? scenario->outputs.dir : o.out);
+  // An earlier run's directory is refused, or with --force replaced whole at the end: its
+  // episodes never mix with these (output_dir.h).
+  const std::string out_dir = o.out.empty() ? scenario->outputs.dir : o.out;
+  check_output_dir(out_dir, {}, o.force);  // "--out DIR: ..." (DIR the scenario's outputs.dir by default)
+  StagedDir staged(out_dir);
+  RunWriter writer(staged.path());
   std::vector<agents::EpisodeRecord> records;
   Progress progress("episodes", o.episodes);
   for (int k = 0; k < o.episodes; ++k) {
@@ -78,15 +88,16 @@ int run(const RunOptions& o) {
   }
   const auto summary = agents::summarize(records);
   writer.finish(scenario->file, controller->name(), seed, records, summary);
+  staged.commit();
   std::printf("scenario %s (%s), controller %s, seed %llu\n", scenario->name.c_str(), to_string(scenario->sim.mode),
               controller->name().c_str(), static_cast<unsigned long long>(seed));
   std::printf("docked = %s\n", describe_success_test(scenario->station.docking, scenario->sim.mode).c_str());
   print_table(records, summary);
-  const auto abs = std::filesystem::absolute(writer.dir()).lexically_normal().string();
+  const auto abs = std::filesystem::absolute(out_dir).lexically_normal().string();
   std::printf("\nwrote %s/summary.json, %s/events.csv and %d trajectories in %s/episodes/\n", abs.c_str(), abs.c_str(),
               o.episodes, abs.c_str());
   if (o.snapshots) {  // top views of every episode and the overview, from the files just written
-    const auto files = write_snapshots(*scenario, read_run(list_run(writer.dir()), *scenario), abs + "/snapshots");
+    const auto files = write_snapshots(*scenario, read_run(list_run(out_dir), *scenario), abs + "/snapshots");
     std::printf("wrote %zu pictures in %s/snapshots/\n", files.size(), abs.c_str());
   }
   return 0;
@@ -103,7 +114,11 @@ Action add_run(CLI::App& app) {
       ->capture_default_str();
   app.add_option("--episodes", o->episodes, "Number of episodes")->capture_default_str();
   app.add_option("--seed", o->seed, "Seed of the episode sequence (default: the scenario's seed)");
-  app.add_option("--out", o->out, "Run directory (default: the scenario's outputs.dir)");
+  app.add_option("--out", o->out, "Run directory (default: the scenario's outputs.dir); refused if it exists and is not empty, "
+                 "unless --force");
+  app.add_flag("--force", o->force,
+               "Replace the run directory whole if it exists and is not empty (only a docksim output "
+               "directory; the new one is swapped in at the end)");
   app.add_flag("--snapshots", o->snapshots, "Also draw DIR/snapshots/episode_NNN.png (top view) and overview.png");
   return [o] { return run(*o); };
 }

@@ -19,6 +19,7 @@
 
 #include "commands.h"
 #include "docksim/error.h"
+#include "docksim/output_dir.h"
 #include "mpi/mpi_launch.h"
 #include "mpi_support.h"
 #include "docksim/scenario.h"
@@ -40,6 +41,7 @@ struct TrainOptions {
   std::vector<std::string> sets;
   std::string out;
   bool resume = false;
+  bool force = false;
   bool print_config = false;
 };
 
@@ -92,9 +94,17 @@ int train(const TrainOptions& o) {
   // ---- scenario and run ---------------------------------------------------------------------
   auto scenario = std::make_shared<const ScenarioDef>(load_scenario(o.scenario));
   for (const auto& w : scenario->warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
-  if (!o.resume && std::filesystem::exists(std::filesystem::path(run_dir()) / "checkpoint.npz"))
-    throw std::invalid_argument(fmt::format("{} already holds a training run: continue it with --resume, or remove it "
-                                            "or choose another --out to start afresh", run_dir()));
+  // ---- the run directory: continued (--resume), new, or replaced (--force) ------------------
+  // A sweep cell's own files (docksim sweep) stay beside the run and are neither counted nor
+  // removed. --force clears the old contents first, not at the end: an interrupted training
+  // must find its checkpoint in its own directory for --resume.
+  const OutputDirRules dir_rules{.kept = {"sweep_cell.json", "sweep.log", "claim.lock", "claim.json"}};
+  if (o.resume && o.force) throw std::invalid_argument("--resume and --force: choose one (continue the run, or replace it)");
+  if (!o.resume)
+    check_output_dir(run_dir(), dir_rules, o.force,
+                     std::filesystem::exists(std::filesystem::path(run_dir()) / "checkpoint.npz")
+                         ? "--resume to continue the training it holds"
+                         : "");
   // ---- under mpirun: data-parallel PPO (checked here, before MPI starts) ---------------------
   const int ranks = mpi::launched_size();
   if (ranks > 1) {
@@ -108,6 +118,7 @@ int train(const TrainOptions& o) {
   }
   const std::unique_ptr<agents::DataParallel> world = data_parallel_world();  // null without mpirun
   const bool rank0 = !world || world->rank() == 0;
+  if (o.force && rank0) clear_output_dir(run_dir(), dir_rules);
   nn::tune_allocator();
   agents::TrainOptions t;
   t.make_env = agents::docking_env_factory(scenario);
@@ -125,18 +136,19 @@ int train(const TrainOptions& o) {
   g_rank = mpi::launched_rank();
   std::signal(SIGINT, on_stop_signal);
   std::signal(SIGTERM, on_stop_signal);
+  // "train STEP/TOTAL  ELAPSED, ETA ...": the step counted once; the ETA and the speed are the
+  // rate over the last 30 s, counted once learning starts (progress.h).
   std::unique_ptr<Progress> progress;
-  std::int64_t first = -1;
   t.on_progress = [&](const agents::TrainProgress& p) {
-    if (!progress) {
-      first = p.step;
-      progress = std::make_unique<Progress>(o.resume ? fmt::format("train (resumed at {})", first) : "train",
-                                            std::max<long>(1, p.total - first));
-    }
-    progress->update(static_cast<long>(p.step - first),
-                     fmt::format("step {}/{}, {:.0f} steps/s, {} episodes, recent return {:.0f}, success {}, eval {}",
-                                 p.step, p.total, p.steps_per_s, p.episodes, p.recent_return,
-                                 fmt_rate(p.recent_success), fmt_rate(p.eval_success)));
+    if (!progress)
+      progress = std::make_unique<Progress>(o.resume ? fmt::format("train (resumed at {})", p.step) : "train",
+                                            std::max<long>(1, p.total), static_cast<long>(p.learning_starts),
+                                            static_cast<long>(p.step), "steps");
+    const std::string warm_up =
+        p.step < p.learning_starts ? fmt::format("random warm-up until step {}, ", p.learning_starts) : "";
+    progress->update(static_cast<long>(p.step),
+                     fmt::format("{}{} episodes, recent return {:.0f}, success {}, eval {}", warm_up, p.episodes,
+                                 p.recent_return, fmt_rate(p.recent_success), fmt_rate(p.eval_success)));
   };
   if (rank0)
     std::printf("training %s on %s (%s), seed %lld, %lld steps%s -> %s\n", cfg.algo.c_str(), scenario->name.c_str(),
@@ -183,8 +195,12 @@ Action add_train(CLI::App& app) {
   app.add_option("--seed", o->seed, "Seed of the run (train.seed; default 0)");
   app.add_option("--config", o->config, "YAML file of configuration keys (see configs/ and --print-config)");
   app.add_option("--set", o->sets, "Override one key, e.g. --set td3.batch_size=256 (repeatable)");
-  app.add_option("--out", o->out, "Run directory (default: runs/<scenario>/<algo>/seed_<seed>)");
+  app.add_option("--out", o->out, "Run directory (default: runs/<scenario>/<algo>/seed_<seed>); an existing one is continued "
+                 "with --resume or replaced with --force, else refused");
   app.add_flag("--resume", o->resume, "Continue the run in --out from its last checkpoint");
+  app.add_flag("--force", o->force,
+               "Start afresh in a run directory that exists and is not empty: its contents are removed first "
+               "(only a docksim output directory)");
   app.add_flag("--print-config", o->print_config, "Print every configuration key with its value and exit");
   return [o] { return train(*o); };
 }

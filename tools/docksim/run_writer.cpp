@@ -72,8 +72,8 @@ void RunWriter::finish(const std::string& scenario, const std::string& controlle
   j["controller"] = controller;
   j["seed"] = seed;
   agents::add_summary_json(j, s);
-  j["per_episode"] = nlohmann::json::array();
-  for (const auto& r : records) j["per_episode"].push_back(agents::episode_json(r));
+  j[agents::kRecordsKey] = nlohmann::json::array();
+  for (const auto& r : records) j[agents::kRecordsKey].push_back(agents::episode_json(r));
   AtomicFile f(dir_ + "/summary.json");
   f.out() << j.dump(2) << '\n';
   f.commit();

@@ -60,7 +60,8 @@ struct StepInfo {
   int held_steps = 0;             // consecutive steps in the success pose, this one included
   double arrival_speed = 0.0;     // [m/s] nose speed at the first of them (NaN: not in the pose)
   ContactQuality contact;         // this episode's contacts so far (contact_quality.h)
-  double energy = 0.0;            // sum |thrust| dt this episode [N s]
+  double thrust_impulse = 0.0;    // sum |thrust| dt over thrusters this episode [N s] (state.h)
+  double thrust_energy = 0.0;     // work of the thrusts through the water this episode [J] (state.h)
   std::vector<RewardTerm> reward_terms;  // this step's components (sum = reward)
 };
 

@@ -71,11 +71,12 @@ struct RunListing {
   std::string scenario_file;               // "scenario" in summary.json ("" if absent)
   std::vector<std::string> episode_files;  // in episode order
   std::vector<int> episodes;               // episode number of each file (NNN)
-  std::vector<std::optional<bool>> success;  // summary.json per_episode[].success, if given
+  std::vector<std::optional<bool>> success;  // summary.json records[].success, if given
 };
 
 // Throws LoadError naming the directory or file: no episodes/episode_*.csv, or a summary.json
 // that is not valid JSON. A missing summary.json is fine (success then comes from the files).
+// With a summary, only the episodes its records list are read (a stale file is not counted).
 RunListing list_run(const std::string& dir);
 
 // Reads every episode of a listing, with its episode number and summary success.

@@ -62,7 +62,11 @@ struct State {
                                    // contact points (walls squeezing a wedged hull cancel) [N s]
   double contact_time = 0.0;       // time in contact during the last control step [s] (substeps
                                    // that ended touching, times h)
-  double energy = 0.0;             // sum over substeps and thrusters of |thrust| * h since the start [N s]
+  double thrust_impulse = 0.0;     // sum over substeps and thrusters of |thrust| * h since the start [N s]
+  double thrust_energy = 0.0;      // work of the thrust wrench on the vehicle through the water since
+                                   // the start, sum over substeps of [F; M]_B . [v_r; w]_B * h, with the
+                                   // substep's held wrench and mid-substep velocities [J] (negative
+                                   // while thrust opposes the motion through the water)
   SimStatus status = SimStatus::kOk;
   std::string warning;             // why status is not kOk
 };

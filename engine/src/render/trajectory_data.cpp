@@ -149,15 +149,30 @@ RunListing list_run(const std::string& dir) {
     if (fs::path(run.scenario_file).is_relative() && !fs::exists(run.scenario_file, ec))
       run.scenario_file = (fs::path(dir) / run.scenario_file).lexically_normal().string();
   }
-  if (j.contains("per_episode") && j["per_episode"].is_array())
-    for (const auto& e : j["per_episode"]) {
-      if (!e.is_object() || !e.contains("episode") || !e["episode"].is_number_integer() ||
-          !e.contains("success") || !e["success"].is_boolean())
-        continue;
-      const auto it = std::find(run.episodes.begin(), run.episodes.end(), e["episode"].get<int>());
-      if (it != run.episodes.end()) run.success[std::size_t(it - run.episodes.begin())] = e["success"].get<bool>();
+  // The per-episode records (docs/outputs.md; "per_episode" in files written before "records"):
+  // a file the summary does not list is not this run's (an older docksim left it) and is dropped.
+  const char* key = j.contains("records") ? "records" : "per_episode";
+  if (!j.contains(key) || !j[key].is_array()) return run;
+  std::vector<bool> listed(run.episodes.size(), false);
+  for (const auto& e : j[key]) {
+    if (!e.is_object() || !e.contains("episode") || !e["episode"].is_number_integer()) continue;
+    const auto it = std::find(run.episodes.begin(), run.episodes.end(), e["episode"].get<int>());
+    if (it == run.episodes.end()) continue;
+    const auto i = std::size_t(it - run.episodes.begin());
+    listed[i] = true;
+    if (e.contains("success") && e["success"].is_boolean()) run.success[i] = e["success"].get<bool>();
+  }
+  RunListing kept{run.dir, run.scenario_file, {}, {}, {}};
+  for (std::size_t i = 0; i < listed.size(); ++i)
+    if (listed[i]) {
+      kept.episode_files.push_back(run.episode_files[i]);
+      kept.episodes.push_back(run.episodes[i]);
+      kept.success.push_back(run.success[i]);
     }
-  return run;
+  if (kept.episodes.empty())
+    throw LoadError({summary.string(), 0, 0}, "records",
+                    "lists none of the episodes in episodes/ (the directory mixes two runs: run it again with --force)");
+  return kept;
 }
 
 std::vector<TrajectoryData> read_run(const RunListing& run, const ScenarioDef& scenario) {

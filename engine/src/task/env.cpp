@@ -246,7 +246,8 @@ StepResult DockingEnv::observe(double reward_value, bool terminated, bool trunca
   info_.held_steps = success_->held();
   info_.arrival_speed = success_->arrival_speed();
   info_.success = info_.reason == EndReason::kDocked;
-  info_.energy = state_.energy;
+  info_.thrust_impulse = state_.thrust_impulse;
+  info_.thrust_energy = state_.thrust_energy;
   if (state_.step == 0) {
     info_.reason = EndReason::kNone;
     for (auto& term : info_.reward_terms) term.value = 0.0;

@@ -1,0 +1,62 @@
+// docksim — output directories: a command never mixes its files with an earlier run's.
+//
+// A command that writes a directory (run, train, report --out) first calls check_output_dir():
+// a directory that exists and holds anything (besides `kept` entries) is refused with one line
+// naming the option and the directory (std::invalid_argument: exit status 2, before anything
+// is written), unless the user gave --force. --force replaces the directory whole, and only a
+// docksim output directory: one that holds one of `markers` (summary.json, config.json, ...),
+// never "/", the home directory, the working directory or one of its parents.
+//
+// Two ways to replace it:
+//   StagedDir   (run, report): the new outputs go to a fresh sibling directory, swapped in by
+//               commit() at the end; a refused or failed command leaves the old one untouched.
+//   clear_output_dir (train): removes the old contents first, so that an interrupted training
+//               keeps its checkpoint at its own path and continues with --resume.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace docksim {
+
+struct OutputDirRules {
+  std::string option = "--out";         // the option named in messages
+  // Entries of which one shows a docksim output directory (what run, train, eval, report and
+  // sweep write).
+  std::vector<std::string> markers = {"summary.json", "events.csv",    "config.json", "checkpoint.npz",
+                                      "train_log.csv", "eval_log.csv", "eval.json",   "report.md",
+                                      "sweep_cell.json"};
+  std::vector<std::string> kept;        // entries neither counted nor removed (a sweep cell's own files)
+};
+
+// True if `dir` exists and holds an entry that is not in rules.kept.
+bool output_dir_occupied(const std::string& dir, const OutputDirRules& rules);
+
+// Throws std::invalid_argument when `dir` may not be written: occupied without `force`, or
+// `force` on a directory that is not a docksim output directory or is a protected path.
+// `also` names the other way out in the message (e.g. "--resume to continue it").
+void check_output_dir(const std::string& dir, const OutputDirRules& rules, bool force, const std::string& also = "");
+
+// Removes every entry of `dir` but rules.kept (call check_output_dir with force first).
+void clear_output_dir(const std::string& dir, const OutputDirRules& rules);
+
+class StagedDir {
+ public:
+  // Writes go to path(): `dir` itself if it does not exist or is empty, else a fresh sibling
+  // "<dir>.tmp.<pid>.<n>" that commit() swaps in.
+  explicit StagedDir(std::string dir);
+  ~StagedDir();  // not committed: removes the sibling, the old directory untouched
+  StagedDir(const StagedDir&) = delete;
+  StagedDir& operator=(const StagedDir&) = delete;
+  const std::string& path() const { return path_; }
+  const std::string& dir() const { return dir_; }
+  // Renames the old directory aside, the new one to its name, then removes the old one
+  // (std::runtime_error naming the paths if a rename fails; the old one is then put back).
+  void commit();
+
+ private:
+  std::string dir_, path_;
+  bool staged_ = false, committed_ = false;
+};
+
+}  // namespace docksim

@@ -1,0 +1,114 @@
+#include "docksim/output_dir.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <stdexcept>
+#include <system_error>
+
+#include <fmt/format.h>
+
+#include "docksim/csv_io.h"
+
+namespace docksim {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+bool is_kept(const fs::path& entry, const OutputDirRules& rules) {
+  const std::string name = entry.filename().string();
+  return std::find(rules.kept.begin(), rules.kept.end(), name) != rules.kept.end();
+}
+
+// "/", the home directory, the working directory and its parents: never replaced.
+std::string protected_reason(const fs::path& dir) {
+  std::error_code ec;
+  const fs::path d = fs::weakly_canonical(fs::absolute(dir), ec);
+  if (ec) return "";
+  if (d == d.root_path()) return "the root directory";
+  if (const char* home = std::getenv("HOME"); home && *home && d == fs::weakly_canonical(home, ec))
+    return "the home directory";
+  for (fs::path p = fs::weakly_canonical(fs::current_path(), ec); !ec && !p.empty(); p = p.parent_path()) {
+    if (p == d) return "the working directory or one of its parents";
+    if (p == p.parent_path()) break;
+  }
+  return "";
+}
+
+}  // namespace
+
+bool output_dir_occupied(const std::string& dir, const OutputDirRules& rules) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return fs::exists(dir, ec);
+  for (const auto& e : fs::directory_iterator(dir, ec))
+    if (!is_kept(e.path(), rules)) return true;
+  return false;
+}
+
+void check_output_dir(const std::string& dir, const OutputDirRules& rules, bool force, const std::string& also) {
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+    throw std::invalid_argument(fmt::format("{} {}: exists and is not a directory", rules.option, dir));
+  if (!output_dir_occupied(dir, rules)) return;
+  if (!force)
+    throw std::invalid_argument(fmt::format("{} {}: the directory exists and is not empty: give --force to replace it "
+                                            "whole{}, or choose another {}",
+                                            rules.option, dir, also.empty() ? "" : ", " + also, rules.option));
+  if (const std::string why = protected_reason(dir); !why.empty())
+    throw std::invalid_argument(fmt::format("{} {}: --force does not replace {}", rules.option, dir, why));
+  const bool marked = std::any_of(rules.markers.begin(), rules.markers.end(),
+                                  [&](const std::string& m) { return fs::exists(fs::path(dir) / m, ec); });
+  if (!marked) {
+    std::string names;
+    for (const auto& m : rules.markers) names += (names.empty() ? "" : ", ") + m;
+    throw std::invalid_argument(fmt::format("{} {}: --force replaces only a docksim output directory, and this one "
+                                            "holds none of {}: remove it yourself or choose another {}",
+                                            rules.option, dir, names, rules.option));
+  }
+}
+
+void clear_output_dir(const std::string& dir, const OutputDirRules& rules) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return;
+  std::vector<fs::path> doomed;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (!is_kept(e.path(), rules)) doomed.push_back(e.path());
+  for (const auto& p : doomed) fs::remove_all(p);
+}
+
+StagedDir::StagedDir(std::string dir) : dir_(std::move(dir)) {
+  std::error_code ec;
+  staged_ = fs::is_directory(dir_, ec) && !fs::is_empty(dir_, ec);
+  const fs::path clean = fs::path(dir_).lexically_normal();
+  path_ = staged_ ? unique_temp_name((clean.has_filename() ? clean : clean.parent_path()).string()) : dir_;
+  fs::create_directories(path_);
+}
+
+StagedDir::~StagedDir() {
+  if (staged_ && !committed_) {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+}
+
+void StagedDir::commit() {
+  committed_ = true;
+  if (!staged_) return;
+  const std::string old = unique_temp_name(path_ + ".old");
+  std::error_code ec;
+  fs::rename(dir_, old, ec);
+  if (ec) throw std::runtime_error(fmt::format("cannot move {} aside to {}: {}", dir_, old, ec.message()));
+  fs::rename(path_, dir_, ec);
+  if (ec) {
+    std::error_code back;
+    fs::rename(old, dir_, back);
+    committed_ = false;  // the destructor removes the new outputs
+    throw std::runtime_error(fmt::format("cannot rename {} to {}: {}", path_, dir_, ec.message()));
+  }
+  fs::remove_all(old, ec);
+  if (ec) throw std::runtime_error(fmt::format("replaced {}, but cannot remove the old one left in {}: {}", dir_, old,
+                                               ec.message()));
+}
+
+}  // namespace docksim

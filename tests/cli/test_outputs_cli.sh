@@ -1,0 +1,101 @@
+#!/usr/bin/env bash
+# CLI tests of clean outputs (docs/outputs.md): an occupied output directory is refused, --force
+# replaces it whole (no stale episodes for render and report to count), a training directory is
+# continued only with --resume, a policy evaluates from any working directory and notices a
+# changed scenario, and summary.json and eval JSON share one record schema.
+# Usage: DOCKSIM=path/to/docksim test_outputs_cli.sh REPO_ROOT
+set -u
+source "$(dirname "$0")/lib.sh"
+scen="$root/scenarios/paper-2d.yaml"
+py=${DOCKSIM_PYTHON:-/usr/bin/python3}
+
+# --- run into an occupied directory: refused (nothing touched), --force replaces it whole
+"$bin" run "$scen" --episodes 10 --out "$tmp/o" > /dev/null 2>&1
+check "run 10 episodes" $?
+expect_error "run into an occupied directory" "--out $tmp/o: the directory exists and is not empty: give --force to replace it whole" \
+  "$bin" run "$scen" --episodes 2 --out "$tmp/o"
+check "the refused run left the 10 episodes" "$([ "$(ls "$tmp/o/episodes" | wc -l)" = 10 ]; echo $?)"
+"$bin" run "$scen" --episodes 2 --out "$tmp/o" --force > /dev/null 2>&1
+check "run --force" $?
+check "--force: 2 episodes, no stale ones" "$([ "$(ls "$tmp/o/episodes" | wc -l)" = 2 ]; echo $?)"
+check "--force: no temporary sibling left" "$([ "$(ls "$tmp" | grep -c '^o\.')" = 0 ]; echo $?)"
+"$bin" render "$scen" --run "$tmp/o" --out "$tmp/o.png" > "$tmp/render.txt" 2>&1
+grep -q "2 trajectories" "$tmp/render.txt"; check "render --run counts 2 episodes" $?
+"$bin" report "$tmp/o" > /dev/null 2>&1
+grep -q '| episodes | 2 |' "$tmp/o/report.md"; check "report counts 2 episodes" $?
+# report --out: its own directory, refused when occupied, replaced with --force
+"$bin" report "$tmp/o" --out "$tmp/rep" > /dev/null 2>&1
+check "report --out" "$([ -f "$tmp/rep/report.md" ] && [ -d "$tmp/rep/figures" ]; echo $?)"
+expect_error "report --out into an occupied directory" "--out $tmp/rep: the directory exists and is not empty" \
+  "$bin" report "$tmp/o" --out "$tmp/rep"
+"$bin" report "$tmp/o" --out "$tmp/rep" --force > /dev/null 2>&1
+check "report --out --force" $?
+expect_error "report --out holding the run" "holds the run directory" "$bin" report "$tmp/o" --out "$tmp" --force
+check "the run survived" "$([ -f "$tmp/o/summary.json" ]; echo $?)"
+# an older docksim's stale file is not counted either: the summary does not list it
+cp "$tmp/o/episodes/episode_001.csv" "$tmp/o/episodes/episode_007.csv"
+"$bin" render "$scen" --run "$tmp/o" --out "$tmp/o.png" > "$tmp/render.txt" 2>&1
+grep -q "2 trajectories" "$tmp/render.txt"; check "render --run ignores an episode file summary.json does not list" $?
+mkdir -p "$tmp/mine" && echo precious > "$tmp/mine/notes.txt"
+expect_error "--force on a directory docksim did not write" "--force replaces only a docksim output directory" \
+  "$bin" run "$scen" --episodes 1 --out "$tmp/mine" --force
+check "the user's file is still there" "$(grep -q precious "$tmp/mine/notes.txt"; echo $?)"
+expect_error "--force on the working directory" "does not replace the working directory" \
+  bash -c "cd '$tmp/o' && '$bin' run '$scen' --episodes 1 --out . --force"
+
+# --- one record schema: summary.json and eval JSON, key for key
+"$py" - "$tmp/o/summary.json" <<'PY' 2> "$tmp/err.txt"
+import json, sys
+j = json.load(open(sys.argv[1]))
+r = j["records"][0]
+for k in ("run", "episode", "reason", "thrust_impulse_Ns", "thrust_energy_J", "time_s"):
+    assert k in r, k
+assert "per_episode" not in j and "energy_Ns" not in r and "mean_thrust_energy_J" in j
+assert r["thrust_energy_J"] != 0 and r["thrust_impulse_Ns"] > 0
+PY
+check "summary.json: records with thrust_impulse_Ns and thrust_energy_J $(cat "$tmp/err.txt")" $?
+
+# --- train: an existing run is continued only with --resume, replaced only with --force
+mkdir -p "$tmp/work" "$tmp/scen"
+sed -e "s|\.\./assets|$root/assets|" "$scen" > "$tmp/scen/p.yaml"
+tiny=(--algo td3 --steps 150 --set "td3.hidden_sizes=[16]" --set td3.batch_size=16 --set td3.learning_starts=100
+      --set train.eval_episodes=1 --set train.eval_every=0 --set train.threads=1)
+(cd "$tmp/work" && "$bin" train ../scen/p.yaml "${tiny[@]}" --out run > /dev/null 2> "$tmp/train_err.txt")
+check "train" $?
+grep -q "ETA" "$tmp/train_err.txt"; check "train's progress line has an ETA" $?
+check "the step count once in the progress line" "$(! grep -q 'step [0-9]*/' "$tmp/train_err.txt"; echo $?)"
+expect_error "train into its own run again" "--out run: the directory exists and is not empty: give --force to replace it whole, --resume to continue the training it holds" \
+  bash -c "cd '$tmp/work' && '$bin' train ../scen/p.yaml ${tiny[*]} --out run"
+(cd "$tmp/work" && "$bin" train ../scen/p.yaml "${tiny[@]/150/200}" --out run --resume > /dev/null 2> "$tmp/err.txt")
+check "train --resume continues it" $?
+grep -q "train (resumed at 150) 200/200" "$tmp/err.txt"; check "resumed at step 150, to 200 $(tail -c 300 "$tmp/err.txt")" $?
+(cd "$tmp/work" && "$bin" train ../scen/p.yaml "${tiny[@]}" --out run --force > /dev/null 2>&1)
+check "train --force starts afresh" $?
+expect_error "--resume with --force" "--resume and --force: choose one" \
+  bash -c "cd '$tmp/work' && '$bin' train ../scen/p.yaml ${tiny[*]} --out run --force --resume"
+
+# --- eval from another working directory; a changed scenario is noticed
+(cd / && "$bin" eval "$tmp/work/run/policy.npz" --protocol full --episodes 1 --out "$tmp/ev" > /dev/null 2> "$tmp/err.txt")
+check "eval POLICY from another working directory $(cat "$tmp/err.txt")" $?
+expect_error "eval over an earlier evaluation" "eval_full.json: an earlier evaluation's output: give --force" \
+  bash -c "cd / && '$bin' eval '$tmp/work/run/policy.npz' --protocol full --episodes 1 --out '$tmp/ev'"
+(cd / && "$bin" eval "$tmp/work/run/policy.npz" --protocol full --episodes 1 --out "$tmp/ev" --force > /dev/null 2>&1)
+check "eval --force replaces it" $?
+"$bin" run "$tmp/scen/p.yaml" --episodes 1 --out "$tmp/run1" > /dev/null 2>&1
+"$py" - "$tmp/ev/eval_full.json" "$tmp/run1/summary.json" <<'PY' 2> "$tmp/err.txt"
+import json, sys
+e = json.load(open(sys.argv[1]))["runs"][0]["records"][0]
+r = json.load(open(sys.argv[2]))["records"][0]
+assert set(e) == set(r), set(e) ^ set(r)
+PY
+check "eval JSON and summary.json records have the same keys $(cat "$tmp/err.txt")" $?
+echo "# changed" >> "$tmp/scen/p.yaml"
+expect_error "eval on a changed scenario" "p.yaml has changed since the policy was trained (sha256" \
+  bash -c "cd / && '$bin' eval '$tmp/work/run/policy.npz' --protocol full --episodes 1 --out '$tmp/ev2'"
+mv "$tmp/scen" "$tmp/gone"
+expect_error "eval without its scenario" "is not found (from the policy's directory" \
+  bash -c "cd / && '$bin' eval '$tmp/work/run/policy.npz' --protocol full --episodes 1 --out '$tmp/ev3'"
+# the shipped policy (recorded before relative_to_policy) still finds scenarios/paper-2d.yaml
+(cd / && "$bin" eval "$root/assets/policies/paper-2d-ppo.npz" --protocol full --episodes 1 --out "$tmp/ev4" > /dev/null 2> "$tmp/err.txt")
+check "eval of the shipped policy from / $(cat "$tmp/err.txt")" $?
+finish "output CLI tests"
