@@ -22,9 +22,10 @@ struct Case {
 class ThrustEnergy : public ::testing::TestWithParam<Case> {};
 
 // DeepLeng at full surge thrust, heading 0.7 rad, starting at the water's velocity (so it moves
-// through the water in pure surge and stays on a straight line). From step 2 on the rotor
-// (zero-order) holds a constant thrust F; between two later steps the thrust work must be
-// F · R_BW (Δp_W − v_c Δt), from positions only.
+// through the water in pure surge and stays on a straight line). The zero-order rotor holds a
+// constant thrust F from t = 0 (the command's jump at the first substep included); the thrust
+// work from the start, and between two later steps, must be F · R_BW (Δp_W − v_c Δt), from
+// positions only.
 TEST_P(ThrustEnergy, ConstantThrustWorkIsForceTimesDistanceThroughTheWater) {
   VehicleDef v = test::deepleng();
   if (GetParam().mode == Mode::kSixDof) v.r_BoG_B = v.r_BoB_B = Vec3::Zero();
@@ -44,10 +45,14 @@ TEST_P(ThrustEnergy, ConstantThrustWorkIsForceTimesDistanceThroughTheWater) {
   nu0.head<3>() = R_WB.transpose() * GetParam().current_W;
   State s = sim.initial_state(eta0, nu0, 1);
   const std::vector<double> cmd = {1, 0, 0, 0, 0};
+  const Vec3 p0 = s.body.p_W;
   for (int k = 0; k < 2; ++k) sim.step(s, cmd);
   const Vec3 p1 = s.body.p_W;
   const double t1 = s.t, E1 = s.thrust_energy, I1 = s.thrust_impulse;
   const Vec3 F_B = s.tau_thrust_B.head<3>();
+  const double from_start = F_B.dot(R_WB.transpose() * (p1 - p0 - GetParam().current_W * t1));
+  EXPECT_GT(from_start, 1.0);
+  EXPECT_NEAR(E1, from_start, 1e-9 * from_start);
   for (int k = 0; k < 40; ++k) sim.step(s, cmd);
   const Vec3 through_water_W = s.body.p_W - p1 - GetParam().current_W * (s.t - t1);
   const double expected = F_B.dot(R_WB.transpose() * through_water_W);

@@ -177,13 +177,16 @@ bool Simulator::run_substeps(State& s, bool free, Eigen::AlignedBox3d* swept) {
     } else if (!m.static_meshes.empty()) {
       record_contacts(m, s, world_->contacts(), s.t + (k + 1) * h, h, v_before);
     }
-    // Thrust held over this substep: its impulse, and its work through the water,
-    // [F; M]_B . [nu_r]_B h = sum_i T_i d_i . (v_r + w x r_i) h (leapfrog mid-substep velocities).
+    // Thrust held over this substep (the rotors' state after the command's jump at its start):
+    // its impulse, and its work through the water, [F; M]_B . [nu_r]_B h =
+    // sum_i T_i d_i . (v_r + w x r_i) h with the leapfrog mid-substep velocities.
     for (double T : s.thrust) s.thrust_impulse += std::fabs(T) * h;
     {
+      const Vec6 tau_held_B =
+          m.allocation * Eigen::Map<const Eigen::VectorXd>(s.thrust.data(), static_cast<Eigen::Index>(s.thrust.size()));
       const Eigen::Matrix3d R_BW = s.body.q_WB.conjugate().toRotationMatrix();
       const Vec3 v_r_B = R_BW * (s.body.v_half_W - s.current_W), w_B = R_BW * s.body.w_half_W;
-      s.thrust_energy += (s.tau_thrust_B.head<3>().dot(v_r_B) + s.tau_thrust_B.tail<3>().dot(w_B)) * h;
+      s.thrust_energy += (tau_held_B.head<3>().dot(v_r_B) + tau_held_B.tail<3>().dot(w_B)) * h;
     }
     s.tau_thrust_B = thruster_stage(m.vehicle, m.allocation, s.commands, s.rpm, s.thrust, h);
     current_advance(m.current, s.current, h);
