@@ -66,7 +66,9 @@ const nlohmann::json* records_of(const nlohmann::json& j) {
 const nlohmann::json* field_of(const nlohmann::json& j, const std::string& key) {
   if (!j.is_object()) return nullptr;
   if (j.contains(key)) return &j[key];
-  const std::string old = key == "thrust_impulse_Ns" ? "energy_Ns" : key == "mean_thrust_impulse_Ns" ? "mean_energy_Ns" : "";
+  const std::string old = key == "thrust_impulse_Ns"        ? "energy_Ns"
+                          : key == "mean_thrust_impulse_Ns" ? "mean_energy_Ns"
+                                                            : "";
   if (!old.empty() && j.contains(old)) return &j[old];
   return nullptr;
 }

@@ -74,6 +74,18 @@ check "train --force starts afresh" $?
 expect_error "--resume with --force" "--resume and --force: choose one" \
   bash -c "cd '$tmp/work' && '$bin' train ../scen/p.yaml ${tiny[*]} --out run --force --resume"
 
+# a sweep cell: its own files beside the run are neither counted nor removed; what a training
+# killed before its first checkpoint left is replaced by --force (the sweep's fresh start)
+cell="$tmp/work/cell"
+mkdir -p "$cell" && echo '{}' > "$cell/sweep_cell.json" && echo log > "$cell/sweep.log" && : > "$cell/claim.lock"
+(cd "$tmp/work" && "$bin" train ../scen/p.yaml "${tiny[@]}" --out cell > /dev/null 2>&1)
+check "train into a cell holding only the sweep's files" $?
+rm "$cell/checkpoint.npz" && echo stale > "$cell/stale.txt"
+(cd "$tmp/work" && "$bin" train ../scen/p.yaml "${tiny[@]}" --out cell --force > /dev/null 2>&1)
+check "train --force in a cell" $?
+check "--force kept the sweep's files, removed the stale one" \
+  "$([ -f "$cell/sweep_cell.json" ] && grep -q log "$cell/sweep.log" && [ -f "$cell/claim.lock" ] && [ ! -e "$cell/stale.txt" ] && [ -f "$cell/checkpoint.npz" ]; echo $?)"
+
 # --- eval from another working directory; a changed scenario is noticed
 (cd / && "$bin" eval "$tmp/work/run/policy.npz" --protocol full --episodes 1 --out "$tmp/ev" > /dev/null 2> "$tmp/err.txt")
 check "eval POLICY from another working directory $(cat "$tmp/err.txt")" $?

@@ -2,10 +2,12 @@
 //   paper protocol: 2 runs × 5 episodes (run r starts from seed + r and continues), as the
 //                   paper's Tables II–IV; full protocol: --episodes N from one seed.
 // Per policy: docked, success rate, mean steps to goal over docked episodes, return mean ± std,
-// thrust impulse and energy (docs/outputs.md has every field of the JSON). Over several policies (seeds): the interquartile mean of each per-run figure with a
-// 95% bootstrap confidence interval (agents/eval_stats.h, rliable style). Writes eval.json and
-// eval.md (paper protocol; eval_full.json / eval_full.md for the full one) into each run
-// directory, and the aggregate into --out (default: the directory of seed_* runs given).
+// thrust impulse and energy (docs/outputs.md has every field of the JSON). Over several
+// policies (seeds): the interquartile mean of each per-run figure with a 95% bootstrap
+// confidence interval (agents/eval_stats.h, rliable style). Writes eval.json and eval.md
+// (paper protocol; eval_full.json / eval_full.md for the full one) into each run directory
+// (an earlier evaluation's are replaced only with --force), and the aggregate into --out
+// (default: the directory of seed_* runs given).
 // "baseline" (with --scenario) evaluates the classical controller under the same protocol.
 #include <algorithm>
 #include <cmath>
@@ -77,10 +79,7 @@ struct PolicyEval {
 
 json summary_json(const PolicyEval& e) {
   json eps = json::array();
-  for (const auto& r : e.records) {
-    json rec = agents::episode_json(r);
-    eps.push_back(std::move(rec));
-  }
+  for (const auto& r : e.records) eps.push_back(agents::episode_json(r));
   json j = {{"policy", e.ref.policy}, {"label", e.ref.label}, {"algorithm", e.algorithm}};
   agents::add_summary_json(j, e.s);
   j["records"] = std::move(eps);
