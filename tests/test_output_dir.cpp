@@ -43,15 +43,21 @@ class OutputDir : public ::testing::Test {
   fs::path root_;
 };
 
-TEST_F(OutputDir, AbsentOrEmptyDirectoriesAreWrittenInPlace) {
+// Absent or empty: allowed without --force; the directory appears only at commit(), so a
+// killed command leaves no half-written run directory behind (at most the sibling).
+TEST_F(OutputDir, AbsentOrEmptyDirectoriesAppearComplete) {
   EXPECT_EQ(message((root_ / "new").string(), false), "");
   fs::create_directories(root_ / "empty");
   EXPECT_EQ(message((root_ / "empty").string(), false), "");
-  StagedDir s((root_ / "empty").string());
-  EXPECT_EQ(s.path(), (root_ / "empty").string());
-  std::ofstream(fs::path(s.path()) / "summary.json") << "{}";
-  s.commit();
-  EXPECT_TRUE(fs::exists(root_ / "empty" / "summary.json"));
+  for (const char* name : {"new/", "empty"}) {
+    StagedDir s((root_ / name).string());
+    EXPECT_NE(s.path(), (root_ / name).string());
+    std::ofstream(fs::path(s.path()) / "summary.json") << "{}";
+    EXPECT_FALSE(fs::exists(root_ / name / "summary.json"));
+    s.commit();
+    EXPECT_TRUE(fs::exists(root_ / name / "summary.json")) << name;
+  }
+  EXPECT_EQ(std::distance(fs::directory_iterator(root_), fs::directory_iterator()), 2) << "no sibling left";
 }
 
 TEST_F(OutputDir, AnOccupiedDirectoryIsRefusedWithoutForce) {

@@ -9,7 +9,8 @@
 //
 // Two ways to replace it:
 //   StagedDir   (run, report): the new outputs go to a fresh sibling directory, swapped in by
-//               commit() at the end; a refused or failed command leaves the old one untouched.
+//               commit() at the end; a refused or failed command leaves the old one untouched
+//               (and a new directory appears only complete).
 //   clear_output_dir (train): removes the old contents first, so that an interrupted training
 //               keeps its checkpoint at its own path and continues with --resume.
 #pragma once
@@ -42,21 +43,21 @@ void clear_output_dir(const std::string& dir, const OutputDirRules& rules);
 
 class StagedDir {
  public:
-  // Writes go to path(): `dir` itself if it does not exist or is empty, else a fresh sibling
-  // "<dir>.tmp.<pid>.<n>" that commit() swaps in.
+  // Writes go to path(), a fresh sibling "<dir>.tmp.<pid>.<n>" that commit() moves to `dir`:
+  // `dir` appears (or changes) only complete, and a killed command leaves at most the sibling.
   explicit StagedDir(std::string dir);
   ~StagedDir();  // not committed: removes the sibling, the old directory untouched
   StagedDir(const StagedDir&) = delete;
   StagedDir& operator=(const StagedDir&) = delete;
   const std::string& path() const { return path_; }
   const std::string& dir() const { return dir_; }
-  // Renames the old directory aside, the new one to its name, then removes the old one
+  // Renames the old directory (if any) aside, the new one to its name, then removes the old one
   // (std::runtime_error naming the paths if a rename fails; the old one is then put back).
   void commit();
 
  private:
   std::string dir_, path_;
-  bool staged_ = false, committed_ = false;
+  bool committed_ = false;
 };
 
 }  // namespace docksim

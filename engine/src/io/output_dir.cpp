@@ -77,35 +77,36 @@ void clear_output_dir(const std::string& dir, const OutputDirRules& rules) {
   for (const auto& p : doomed) fs::remove_all(p);
 }
 
-StagedDir::StagedDir(std::string dir) : dir_(std::move(dir)) {
-  std::error_code ec;
-  staged_ = fs::is_directory(dir_, ec) && !fs::is_empty(dir_, ec);
-  const fs::path clean = fs::path(dir_).lexically_normal();
-  path_ = staged_ ? unique_temp_name((clean.has_filename() ? clean : clean.parent_path()).string()) : dir_;
+StagedDir::StagedDir(std::string dir) {
+  const fs::path clean = fs::path(dir).lexically_normal();
+  dir_ = (clean.has_filename() ? clean : clean.parent_path()).string();  // "a/b/" -> "a/b"
+  path_ = unique_temp_name(dir_);
   fs::create_directories(path_);
 }
 
 StagedDir::~StagedDir() {
-  if (staged_ && !committed_) {
+  if (!committed_) {
     std::error_code ec;
     fs::remove_all(path_, ec);
   }
 }
 
 void StagedDir::commit() {
-  committed_ = true;
-  if (!staged_) return;
-  const std::string old = unique_temp_name(path_ + ".old");
   std::error_code ec;
-  fs::rename(dir_, old, ec);
-  if (ec) throw std::runtime_error(fmt::format("cannot move {} aside to {}: {}", dir_, old, ec.message()));
+  const bool existed = fs::exists(dir_, ec);
+  const std::string old = unique_temp_name(path_ + ".old");
+  if (existed) {
+    fs::rename(dir_, old, ec);
+    if (ec) throw std::runtime_error(fmt::format("cannot move {} aside to {}: {}", dir_, old, ec.message()));
+  }
   fs::rename(path_, dir_, ec);
   if (ec) {
     std::error_code back;
-    fs::rename(old, dir_, back);
-    committed_ = false;  // the destructor removes the new outputs
+    if (existed) fs::rename(old, dir_, back);
     throw std::runtime_error(fmt::format("cannot rename {} to {}: {}", path_, dir_, ec.message()));
   }
+  committed_ = true;
+  if (!existed) return;
   fs::remove_all(old, ec);
   if (ec) throw std::runtime_error(fmt::format("replaced {}, but cannot remove the old one left in {}: {}", dir_, old,
                                                ec.message()));
