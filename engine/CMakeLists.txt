@@ -49,6 +49,7 @@ target_link_libraries(docksim
 # Modules with their own libraries (each wraps one third-party library).
 add_subdirectory(src/render)    # OSMesa off-screen renderer: docksim_render
 add_subdirectory(src/sensing)   # OctoMap occupancy maps and sonar: docksim_sensing
+add_subdirectory(src/video)     # MP4 (FFmpeg) and GIF (giflib) writers: docksim_video
 # The environment's sonar observation and the scenario's map use docksim_sensing (OctoMap stays
 # inside it). Both libraries are static and need each other (see src/sensing/CMakeLists.txt).
 target_link_libraries(docksim PRIVATE docksim_sensing)

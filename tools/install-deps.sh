@@ -16,6 +16,9 @@ packages=(
   libspdlog-dev libfmt-dev
   nlohmann-json3-dev
   libpng-dev zlib1g-dev
+  libfreetype-dev fonts-dejavu-core    # the renderer's text: FreeType with DejaVu Sans (found at configure time)
+  libavcodec-dev libavformat-dev libavutil-dev libswscale-dev  # MP4 videos (render --animate, run --videos)
+  libgif-dev                           # GIF videos
   libgtest-dev libgmock-dev googletest
   libbenchmark-dev
   libmujoco-dev libqhull-dev           # the MuJoCo peer of bench/mujoco_peer_bench.cpp (Debian's MuJoCo

@@ -32,8 +32,9 @@ std::vector<std::uint8_t> FrameRenderer::render(const ScenarioDef& scenario, con
   if (trail.size() == 0) throw std::invalid_argument("docksim: render() needs a reset() first (no episode yet)");
   FigureOptions fo;
   fo.zones_on_top = o.camera == CameraDef::Kind::kTop;
+  fo.legend = false;  // frames for learning and Gymnasium's video recorders: the scene alone
   Figure figure = build_figure(scenario, {trail.trajectory(docked)}, fo);
-  figure.scene.polylines.back().end_marker = ended;  // the path: build_figure adds it last
+  figure.scene.polylines[figure.static_polylines].end_marker = ended;  // the path: the first moving polyline
   CameraDef cam = figure_camera(figure, o.camera, o.width, o.height);
   cam.samples = o.samples;
   if (o.docking_view) cam.view_bounds_W = docking_view_bounds(figure);

@@ -28,6 +28,7 @@ inline Rgb pixel_at(const Image& image, const Eigen::Vector2d& px) {
 
 inline bool is_red(const Rgb& c) { return c.r > 50 && c.r > 2 * c.g && c.r > 2 * c.b; }
 inline bool is_blue(const Rgb& c) { return c.b > 200 && c.r < 100; }
+inline bool is_green(const Rgb& c) { return c.g > 100 && c.g > c.r + 40 && c.g > c.b + 40; }
 inline bool is_magenta(const Rgb& c) { return c.r > 200 && c.b > 200 && c.g < 90; }
 
 }  // namespace docksim::render_test

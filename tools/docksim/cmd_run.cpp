@@ -8,6 +8,7 @@
 #include "commands.h"
 #include "controllers.h"
 #include "docksim/error.h"
+#include "docksim/figure_video.h"
 #include "docksim/scene_builder.h"
 #include "progress.h"
 #include "rollout.h"
@@ -24,6 +25,7 @@ struct RunOptions {
   std::optional<std::uint64_t> seed;
   std::string out;
   bool snapshots = false;
+  bool videos = false;
 };
 
 void print_table(const std::vector<agents::EpisodeRecord>& recs, const agents::RunSummary& s) {
@@ -89,6 +91,10 @@ int run(const RunOptions& o) {
     const auto files = write_snapshots(*scenario, read_run(list_run(writer.dir()), *scenario), abs + "/snapshots");
     std::printf("wrote %zu pictures in %s/snapshots/\n", files.size(), abs.c_str());
   }
+  if (o.videos) {  // one MP4 per episode (1280x720, top view, a frame per control step)
+    const auto files = write_episode_videos(*scenario, read_run(list_run(writer.dir()), *scenario), abs + "/videos");
+    std::printf("wrote %zu videos in %s/videos/ (%s)\n", files.size(), abs.c_str(), mp4_codec_name().c_str());
+  }
   return 0;
 }
 
@@ -105,6 +111,9 @@ Action add_run(CLI::App& app) {
   app.add_option("--seed", o->seed, "Seed of the episode sequence (default: the scenario's seed)");
   app.add_option("--out", o->out, "Run directory (default: the scenario's outputs.dir)");
   app.add_flag("--snapshots", o->snapshots, "Also draw DIR/snapshots/episode_NNN.png (top view) and overview.png");
+  app.add_flag("--videos", o->videos,
+               "Also write DIR/videos/episode_NNN.mp4: each episode as a video (top view, 1280x720, 10 fps, one "
+               "control step a frame; docksim render --animate for other cameras and sizes)");
   return [o] { return run(*o); };
 }
 

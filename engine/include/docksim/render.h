@@ -10,7 +10,8 @@
 // where pixel (c, r) covers [c, c+1) x [r, r+1), so a point lands in pixel floor(col), floor(row).
 //
 // Cameras (all views are fitted to the scene bounds — meshes, translucent meshes, polylines,
-// workspace, current arrow; NOT the seabed — plus a margin, unless CameraDef::view_bounds_W):
+// workspace, current arrow, fit_extra_W; NOT the seabed or the points — plus a margin, unless
+// CameraDef::view_bounds_W):
 //   kTop   orthographic, looking down (+z). A map: north (+x) is image UP, east (+y) image RIGHT.
 //   kSide  orthographic, from the east looking west (-y). North (+x) is image RIGHT, depth (+z)
 //          is image DOWN.
@@ -61,6 +62,7 @@ struct RenderPolyline {
   bool end_marker = true;
   Eigen::Vector4f end_rgba{0.25f, 0.9f, 0.35f, 1.f};
   float marker_px = 6.f;  // [px] marker radius / half side in the output image
+  bool fit = true;        // counted in the bounds the cameras fit (false: e.g. sonar rays)
 };
 
 // A flat seabed at a depth, with a square grid. Drawn over an area larger than the view.
@@ -78,8 +80,45 @@ struct RenderArrow {
   Eigen::Vector3d vector_W = Eigen::Vector3d::UnitX();  // [m] world NED
   Eigen::Vector4f rgba{0.95f, 0.95f, 0.55f, 1.f};
   float width_px = 4.f;  // [px] shaft width in the output image
-  std::string label;     // drawn past the tip in the built-in font (digits, ". - m s /"
-                         // and space only), e.g. "0.25 m/s"; empty: none
+  std::string label;     // UTF-8, drawn past the tip, e.g. "0.25 m/s"; empty: none
+};
+
+// A point drawn on top of everything as a disc of a fixed pixel radius with a dark outline
+// (e.g. a contact, sized by its impulse). Not part of the fitted view bounds.
+struct RenderPoint {
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  // [m] world NED
+  float radius_px = 4.f;                          // [px] in the output image (1..64)
+  Eigen::Vector4f rgba{1.f, 0.35f, 0.1f, 0.9f};
+};
+
+// One line of a legend: a swatch and its text.
+struct LegendEntry {
+  enum class Swatch {
+    kLine,    // a short line of the colour (a path)
+    kPatch,   // a filled square (a surface: station, region, obstacle)
+    kDisc,    // an outlined disc of size_px radius (start marker, contact)
+    kSquare,  // an outlined square of size_px half side (end marker)
+    kArrow,   // an arrow (the current)
+    kRay,     // a thin line ending in a small square (a sonar beam and its hit)
+  };
+  Swatch swatch = Swatch::kLine;
+  Eigen::Vector4f rgba{1.f, 1.f, 1.f, 1.f};
+  std::string text;     // UTF-8
+  float size_px = 0.f;  // [px] kDisc / kSquare size; 0: the marker size of the legend's font
+};
+
+// Text and furniture drawn over the picture (real text: FreeType, the font docksim was
+// configured with). Sizes follow the image: the body text is min(width, height) / 45 px
+// (at least 10 px). Every empty field is left out.
+struct RenderAnnotations {
+  std::string title;       // top left, 1.25 x the body size
+  std::string subtitle;    // under the title
+  std::string time_stamp;  // top right, e.g. "t = 12.5 s"
+  std::string banner;      // top centre on a box of banner_rgba, e.g. "DOCKED"
+  Eigen::Vector4f banner_rgba{0.2f, 0.7f, 0.3f, 0.9f};
+  std::vector<LegendEntry> legend;  // a box at the bottom right, one entry a line
+  bool axes = false;  // the view direction in words under the title and an x/y/z axis triad
+                      // (x north, y east, z down) at the bottom left, above the scale bar
 };
 
 struct RenderScene {
@@ -91,6 +130,12 @@ struct RenderScene {
   std::optional<Eigen::AlignedBox3d> workspace_W;  // [m] outline of the workspace box
   Eigen::Vector4f workspace_rgba{0.85f, 0.92f, 0.95f, 0.9f};
   std::optional<RenderArrow> current;
+  std::vector<RenderPoint> points;   // discs on top of everything (contacts)
+  std::optional<Eigen::AlignedBox3d> fit_extra_W;  // [m] also counted as content when the view is
+                                                   // fitted (e.g. the whole of paths drawn only up
+                                                   // to a time), so frames of an animation share
+                                                   // one view
+  RenderAnnotations annotations;
   bool scale_bar = true;  // bottom-left bar of 1/2/5 x 10^k m (at most 22% of
                           // the width) with its label; orthographic cameras
                           // (top, side) only — a perspective view has no scale
@@ -169,6 +214,10 @@ class Renderer {
 // One-shot: creates a context, renders, destroys it (context and the first frame's shader
 // compilation cost ~0.1-0.3 s; keep a Renderer for sequences). No DISPLAY needed.
 Image render(const RenderScene& scene, const CameraDef& camera);
+
+// The bounds the cameras fit (see the camera table above): meshes, translucent meshes,
+// polylines, workspace, current arrow and fit_extra_W; a unit box at the origin if empty.
+Eigen::AlignedBox3d content_bounds(const RenderScene& scene);
 
 // Where a world point lands: continuous pixel (col, row) of the output image, computed with the
 // same matrices as render() (samples do not change it). NaN for a point behind a perspective

@@ -2,15 +2,26 @@
 // RenderScene (library docksim_scene, on top of docksim and docksim_render).
 //
 // What a figure shows (build_figure):
-//   station mesh (lit); the vehicle hull (a capsule of the vehicle's hull length and diameter)
-//   at a time on the first trajectory; the docking region as a translucent pyramid in the
-//   station frame S (planar: a flat triangle at the goal depth) with the goal tolerance (the
-//   success box clipped to the region) brighter inside it; the task workspace outline (planar:
-//   a rectangle at the goal depth); each trajectory as the path of the vehicle's NOSE, one
-//   colour per trajectory, a disc at the start and a square at the end, green if it docked and
-//   red if not; an arrow for the current (constant: its vector; Gauss-Markov: its mean) with
-//   its speed; a seabed grid 3 m below the deepest object (scenarios have no seabed key yet);
-//   a scale bar (top and side views).
+//   station mesh (lit); the map's obstacles (boxes, cylinders, meshes of the scenario's `map`)
+//   and its seabed (a flat seabed at its depth, or the seabed mesh); without a map seabed a
+//   decorative seabed grid 3 m below the deepest object; the docking region as a translucent
+//   pyramid in the station frame S (planar: a flat triangle at the goal depth) with the success
+//   zone (the capture volume, or the paper box clipped to the region) brighter inside it; the
+//   task workspace outline (planar: a rectangle at the goal depth); each trajectory as the path
+//   of the vehicle's NOSE, one colour per trajectory, a disc at the start and a square at the
+//   end, green if it docked and red if not; the vehicle hull (a capsule of the vehicle's hull
+//   length and diameter, with tail fins) on the first trajectory; its sonar fans (every sensor
+//   of the scenario: the ranges recorded in the trajectory, or recomputed noise-free from the
+//   map at the pose when the file has none) with a square at each hit; the contacts of a run
+//   (events.csv) as discs whose AREA is proportional to the contact impulse; an arrow for the
+//   current (constant: its vector; Gauss-Markov: its mean) with its speed; a scale bar (top and
+//   side views); and, unless options.legend is off, a title (scenario, controller, episode),
+//   the time, a docked / not docked banner, the view direction with an axis triad and a legend
+//   of everything drawn.
+// At a time T (FigureOptions::vehicle_time, `docksim render --time T`, every frame of a video)
+// each path is drawn only up to T (its end marker once T reaches its last row), the vehicle and
+// its sonar at T, the contacts before T; the view is fitted to the whole paths, so every time
+// of a figure has the same view.
 // Trajectories, files and run directories are read here; the physics never is.
 // ABI: unlike render.h this header includes scenario.h (fixed-size Eigen members), so callers
 // must be compiled with the same -march as libdocksim (a mismatch crashes in load_scenario).
@@ -38,6 +49,24 @@ struct TrajectoryData {
   bool nose_from_file = false;          // nose_x,nose_y,nose_z were read (else pose + nose_B)
   std::optional<bool> success;          // docked, as a run summary says; nullopt: not known
   int episode = -1;                     // episode number in a run directory; -1: none
+  std::string controller;               // as the run summary names it; "": not known
+  std::string end_reason;               // how it ended (summary: docked, timeout, ...); "": not known
+  // Sonar ranges as recorded (run CSV columns range_<sensor>_NN), one track per scenario sensor
+  // found in the file: ranges[row][beam] [m], max_range = no return.
+  struct SonarTrack {
+    std::size_t sensor = 0;                   // index into ScenarioDef::sensors
+    std::vector<std::vector<double>> ranges;  // [m] one scan per row
+  };
+  std::vector<SonarTrack> sonar;
+  // Contact onsets of the episode (a run's events.csv).
+  struct Contact {
+    double t = 0.0;                                  // [s]
+    Eigen::Vector3d p_W = Eigen::Vector3d::Zero();   // [m] point on the station, world NED
+    double impulse = 0.0;                            // [N s] contact impulse of that substep
+    double speed = 0.0;                              // [m/s] vehicle speed entering it
+    std::string zone;                                // outside, mouth, cone, bore or map
+  };
+  std::vector<Contact> contacts;
 };
 
 // Reads a trajectory CSV (read_numeric_csv: comments, blank lines, file:line:col errors). Needs
@@ -69,6 +98,8 @@ BodyPose pose_at(const TrajectoryData& traj, double t);
 struct RunListing {
   std::string dir;
   std::string scenario_file;               // "scenario" in summary.json ("" if absent)
+  std::string controller;                  // "controller" in summary.json ("" if absent)
+  std::vector<std::string> end_reasons;    // per_episode[].reason (or .end) per file; "" if absent
   std::vector<std::string> episode_files;  // in episode order
   std::vector<int> episodes;               // episode number of each file (NNN)
   std::vector<std::optional<bool>> success;  // summary.json per_episode[].success, if given
@@ -78,12 +109,15 @@ struct RunListing {
 // that is not valid JSON. A missing summary.json is fine (success then comes from the files).
 RunListing list_run(const std::string& dir);
 
-// Reads every episode of a listing, with its episode number and summary success.
+// Reads every episode of a listing, with its episode number, the summary's success, end reason
+// and controller, and its contacts from DIR/events.csv (if there is one; a malformed row is a
+// LoadError at file:line).
 std::vector<TrajectoryData> read_run(const RunListing& run, const ScenarioDef& scenario);
 
 struct FigureOptions {
   bool vehicle = true;                 // draw the hull on the first trajectory (if any)
-  std::optional<double> vehicle_time;  // [s] when; default: its last row
+  std::optional<double> vehicle_time;  // [s] the time shown: the vehicle there, every path up to
+                                       // it (see the top); default: the first trajectory's end
   bool goal_tolerance = true;          // the success zone inside the docking region
   bool zones_on_top = false;  // top views: also outline the region and the goal tolerance above
                               // everything, so the station does not hide them
@@ -92,21 +126,38 @@ struct FigureOptions {
   std::size_t first_colour = 0;        // trajectory i gets trajectory_colour(first_colour + i)
   float line_width_px = 2.5f;  // [px] trajectory lines
   float marker_px = 6.f;       // [px] start/end marker radius
+  bool obstacles = true;       // the map's obstacles and seabed
+  bool sonar = true;           // the sonar fans of the first trajectory (with the vehicle)
+  bool contacts = true;        // the contacts (discs, area proportional to the impulse)
+  bool legend = true;          // title, time, banner, view direction, axis triad and legend
 };
 
 struct Figure {
-  RenderScene scene;
+  RenderScene scene;  // the static part first (station, map, zones, workspace, current), then
+                      // what set_figure_time replaces: paths, vehicle, sonar, contacts, text
   std::optional<BodyPose> vehicle;  // where the hull is drawn (the chase camera follows it)
   std::size_t vehicle_mesh = 0;     // index of the hull in scene.meshes (if vehicle)
   double seabed_depth_m = 0.0;      // [m] where the seabed was put
   Eigen::AlignedBox3d docking_W;    // [m] the station mesh and the docking region: frame it
                                     // (CameraDef::view_bounds_W) for a close-up
+  std::size_t static_meshes = 0;     // scene.meshes[0, static_meshes) stay for every time
+  std::size_t static_polylines = 0;  // likewise scene.polylines
+  std::vector<LegendEntry> static_legend;  // legend lines of the static part
+  double time = 0.0;                 // [s] the time shown
 };
 
 // See the top of this file. Throws std::invalid_argument if options.vehicle_time is outside the
 // first trajectory.
 Figure build_figure(const ScenarioDef& scenario, const std::vector<TrajectoryData>& trajectories,
                     const FigureOptions& options = {});
+
+// Moves a figure made by build_figure(scenario, trajectories, options) to time t [s]: paths cut
+// at t, vehicle, sonar, contacts and text redone; the static part (meshes, map, zones) is kept,
+// so a video builds its scene once. A t outside the first trajectory shows its vehicle at the
+// nearer end (the paths of longer trajectories go on).
+void set_figure_time(Figure& figure, const ScenarioDef& scenario,
+                     const std::vector<TrajectoryData>& trajectories, const FigureOptions& options,
+                     double t);
 
 // A camera of the given kind and size for the figure; chase follows figure.vehicle (throws
 // std::invalid_argument if there is none). samples and fog keep CameraDef's defaults.

@@ -123,7 +123,8 @@ Eigen::AlignedBox3d scene_bounds(const RenderScene& scene) {
     for (const auto& m : *list)
       for (const auto& p : m.vertices) add_point(box, p);
   for (const auto& l : scene.polylines)
-    for (const auto& p : l.points) add_point(box, p);
+    if (l.fit)
+      for (const auto& p : l.points) add_point(box, p);
   if (scene.workspace_W) {
     add_point(box, scene.workspace_W->min());
     add_point(box, scene.workspace_W->max());
@@ -131,6 +132,10 @@ Eigen::AlignedBox3d scene_bounds(const RenderScene& scene) {
   if (scene.current) {
     add_point(box, scene.current->origin_W);
     add_point(box, scene.current->origin_W + scene.current->vector_W);
+  }
+  if (scene.fit_extra_W && !scene.fit_extra_W->isEmpty()) {
+    add_point(box, scene.fit_extra_W->min());
+    add_point(box, scene.fit_extra_W->max());
   }
   if (box.isEmpty())
     box = Eigen::AlignedBox3d(Eigen::Vector3d::Constant(-1), Eigen::Vector3d::Ones());

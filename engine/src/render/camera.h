@@ -32,7 +32,8 @@ struct ViewSetup {
 // Validates width/height/samples (std::invalid_argument naming the value).
 void check_camera(const CameraDef& camera);
 
-// Bounds of everything drawn except the seabed; a unit box at the origin for an empty scene.
+// Bounds of everything drawn except the seabed and the points, plus fit_extra_W; a unit box at
+// the origin for an empty scene.
 Eigen::AlignedBox3d scene_bounds(const RenderScene& scene);
 
 ViewSetup make_view(const RenderScene& scene, const CameraDef& camera);

@@ -12,6 +12,7 @@
 #include "osmesa_context.h"
 #include "overlay_draw.h"
 #include "scene_draw.h"
+#include "overlay_prims.h"
 
 namespace docksim {
 
@@ -20,6 +21,7 @@ using render_detail::ViewSetup;
 
 struct Renderer::Impl {
   OsmesaContext context;
+  render_detail::TextPainter text{render_detail::default_font_file()};  // the font, loaded once
 };
 
 Renderer::Renderer() : impl_(std::make_unique<Impl>()) {}
@@ -113,7 +115,7 @@ void Renderer::render(const RenderScene& scene, const CameraDef& camera, Image& 
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   render_detail::draw_background(scene, view, s);
   render_detail::draw_scene_3d(scene, camera, view, s);
-  render_detail::draw_overlays(scene, view, s);
+  render_detail::draw_overlays(scene, view, camera.kind, s, impl_->text);
   glFinish();
   out.width = camera.width;
   out.height = camera.height;
@@ -125,6 +127,8 @@ Image render(const RenderScene& scene, const CameraDef& camera) {
   Renderer renderer;
   return renderer.render(scene, camera);
 }
+
+Eigen::AlignedBox3d content_bounds(const RenderScene& scene) { return render_detail::scene_bounds(scene); }
 
 Eigen::Vector2d project(const RenderScene& scene, const CameraDef& camera,
                         const Eigen::Vector3d& p_W) {

@@ -10,46 +10,17 @@
 
 #include "docksim/render_shapes.h"
 #include "docksim/station.h"
+#include "figure_style.h"
 
 namespace docksim {
 namespace {
 
-// Colours (linear RGBA as written).
-const Eigen::Vector4f kStation{0.80f, 0.82f, 0.84f, 1.f};
-const Eigen::Vector4f kHull{1.0f, 0.78f, 0.22f, 1.f};  // signal yellow
-const Eigen::Vector4f kFins{0.16f, 0.18f, 0.21f, 1.f};
-const Eigen::Vector4f kRegion{0.25f, 0.95f, 0.55f, 0.26f};
-const Eigen::Vector4f kRegionLine{0.35f, 0.95f, 0.60f, 0.85f};
-const Eigen::Vector4f kGoalZone{0.60f, 1.00f, 0.45f, 0.50f};
-const Eigen::Vector4f kGoalZoneLine{0.75f, 1.00f, 0.55f, 1.f};
-const Eigen::Vector4f kSeabed{0.14f, 0.26f, 0.33f, 1.f};
-const Eigen::Vector4f kSeabedGrid{0.24f, 0.38f, 0.45f, 1.f};
-const Eigen::Vector4f kDocked{0.25f, 0.92f, 0.35f, 1.f};
-const Eigen::Vector4f kFailed{0.95f, 0.18f, 0.18f, 1.f};
+using namespace figure_detail;
 
 // Planar figures put the flat region a little below the trajectories (z is down), so the lines
 // stay on top in the top view and the translucent sheets do not fight.
 constexpr double kRegionDrop = 0.03;    // [m]
 constexpr double kGoalZoneDrop = 0.015;  // [m]
-
-// The vehicle: capsule hull, and cruciform tail fins so its heading reads in a top view.
-void add_vehicle(RenderScene& scene, const VehicleDef& v, const BodyPose& pose) {
-  double length = v.hull.length, diameter = v.hull.diameter;
-  Eigen::Vector3d center = v.hull.center_B;
-  if (!(length > 0 && diameter > 0)) {  // no hull in the file: from the nose, or 1 m
-    length = std::max(2.0 * v.nose_B.norm(), 1.0);
-    diameter = 0.1 * length;
-    center.setZero();
-  }
-  scene.meshes.push_back(make_capsule(length, diameter, center, pose.R_WB, pose.p_W, kHull, 40));
-  const double r = 0.5 * diameter, rear = center.x() - 0.5 * length + 0.35 * r;
-  const double chord = std::min(0.12 * length, 4 * r), span = 1.9 * r, thick = 0.06 * r;
-  const Eigen::Vector3d p_fin = pose.p_W + pose.R_WB * Eigen::Vector3d(0, center.y(), center.z());
-  scene.meshes.push_back(make_loft({{rear, span, thick}, {rear + chord, 0.9 * r, thick}},
-                                   pose.R_WB, p_fin, kFins));
-  scene.meshes.push_back(make_loft({{rear, thick, span}, {rear + chord, thick, 0.9 * r}},
-                                   pose.R_WB, p_fin, kFins));
-}
 
 // The goal tolerance of the paper box (the box clipped to the region) as loft sections in the
 // goal's frame (x = -d).
@@ -275,28 +246,25 @@ Figure build_figure(const ScenarioDef& s, const std::vector<TrajectoryData>& tra
   add_workspace(scene, s, frame);
   if (o.current) add_current(scene, s, frame);
 
-  // ---- trajectories: nose paths ----
-  for (std::size_t i = 0; i < trajectories.size(); ++i) {
-    RenderPolyline line;
-    line.points = trajectories[i].nose_W;
-    line.rgba = trajectory_colour(o.first_colour + i);
-    line.end_rgba = trajectory_docked(trajectories[i], s) ? kDocked : kFailed;
-    line.width_px = o.line_width_px;
-    line.marker_px = o.marker_px;
-    scene.polylines.push_back(std::move(line));
+  // ---- the map: obstacles and seabed ----
+  if (o.obstacles)
+    for (const TriangleMesh& m : s.obstacle_meshes_W) {
+      RenderMesh r;
+      r.vertices = m.vertices;
+      r.triangles = m.triangles;
+      r.rgba = kObstacle;
+      scene.meshes.push_back(std::move(r));
+    }
+  const bool map_seabed = o.obstacles && (s.map_scene.seabed_depth || s.map_scene.seabed_mesh);
+  if (o.obstacles && s.map_scene.seabed_mesh) {
+    RenderMesh r;
+    r.vertices = s.map_scene.seabed_mesh->vertices;
+    r.triangles = s.map_scene.seabed_mesh->triangles;
+    r.rgba = kMapSeabed;
+    scene.meshes.push_back(std::move(r));
   }
 
-  // ---- vehicle on the first trajectory ----
-  if (o.vehicle && !trajectories.empty()) {
-    const TrajectoryData& first = trajectories.front();
-    fig.vehicle = pose_at(first, o.vehicle_time.value_or(first.t.back()));
-    fig.vehicle_mesh = scene.meshes.size();
-    add_vehicle(scene, s.vehicle, *fig.vehicle);
-  } else if (o.vehicle_time && trajectories.empty()) {
-    throw std::invalid_argument("--time needs a trajectory (--trajectory CSV or --run DIR)");
-  }
-
-  // ---- seabed: 3 m below the deepest thing drawn, on a half-metre step ----
+  // ---- seabed: the map's flat seabed, else 3 m below the deepest thing drawn (half-metre step) ----
   double deepest = p_goal_W.z();
   for (const auto* list : {&scene.meshes, &scene.translucent})
     for (const auto& m : *list)
@@ -305,14 +273,43 @@ Figure build_figure(const ScenarioDef& s, const std::vector<TrajectoryData>& tra
   for (const auto& l : scene.polylines)  // the outlines on top are never the deepest
     for (const auto& p : l.points)
       if (std::isfinite(p.z())) deepest = std::max(deepest, p.z());
+  for (const auto& t : trajectories)
+    for (const auto& p : t.nose_W)
+      if (std::isfinite(p.z())) deepest = std::max(deepest, p.z());
   if (scene.workspace_W) deepest = std::max(deepest, scene.workspace_W->max().z());
   fig.seabed_depth_m = std::ceil((deepest + 3.0) * 2.0) / 2.0;
-  if (o.seabed) {
+  if (map_seabed && s.map_scene.seabed_depth) fig.seabed_depth_m = *s.map_scene.seabed_depth;
+  if (o.seabed && !(map_seabed && s.map_scene.seabed_mesh)) {
     scene.seabed = RenderSeabed{};
     scene.seabed->depth_m = fig.seabed_depth_m;
-    scene.seabed->rgba = kSeabed;
-    scene.seabed->grid_rgba = kSeabedGrid;
+    scene.seabed->rgba = map_seabed ? kMapSeabed : kSeabed;
+    scene.seabed->grid_rgba = map_seabed ? kMapSeabedGrid : kSeabedGrid;
   }
+
+  // ---- the view fits the whole paths, whatever time is shown ----
+  Eigen::AlignedBox3d paths_W;
+  for (const auto& t : trajectories)
+    for (const auto& p : t.nose_W)
+      if (p.allFinite()) paths_W.extend(p);
+  if (o.vehicle && !trajectories.empty())  // and the hull's tail along the first trajectory
+    for (std::size_t k = 0; k < trajectories.front().p_W.size(); ++k) {
+      const Eigen::Vector3d p = trajectories.front().p_W[k];
+      const Eigen::Vector3d tail = p + (p - trajectories.front().nose_W[k]);
+      if (p.allFinite() && tail.allFinite()) paths_W.extend(p).extend(tail);
+    }
+  if (!paths_W.isEmpty()) scene.fit_extra_W = paths_W;
+
+  fig.static_meshes = scene.meshes.size();
+  fig.static_polylines = scene.polylines.size();
+  if (o.legend) fig.static_legend = static_legend(s, scene, map_seabed);
+  if (o.vehicle_time && trajectories.empty())
+    throw std::invalid_argument("--time needs a trajectory (--trajectory CSV or --run DIR)");
+  double t = 0.0;
+  if (!trajectories.empty()) {
+    t = o.vehicle_time.value_or(trajectories.front().t.back());
+    pose_at(trajectories.front(), t);  // throws for a time outside the first trajectory
+  }
+  set_figure_time(fig, s, trajectories, o, t);
   return fig;
 }
 

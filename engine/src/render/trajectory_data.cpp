@@ -1,5 +1,7 @@
 // docksim figures — reading trajectories and run directories. See docksim/scene_builder.h.
 #include <algorithm>
+#include <charconv>
+#include <map>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -13,12 +15,15 @@
 #include "docksim/error.h"
 #include "docksim/kinematics.h"
 #include "docksim/scene_builder.h"
+#include "docksim/sensor_def.h"
 #include "docksim/station.h"
 
 namespace docksim {
 namespace {
 
 namespace fs = std::filesystem;
+
+const char* const kEventColumns[] = {"episode", "t", "event", "x", "y", "z", "nx", "ny", "nz", "impulse", "speed", "zone"};
 
 int column(const CsvTable& table, const std::string& name) {
   const auto it = std::find(table.header.begin(), table.header.end(), name);
@@ -70,6 +75,20 @@ TrajectoryData read_trajectory(const std::string& path, const ScenarioDef& scena
     else
       traj.nose_W.push_back(traj.p_W.back() +
                             quat_from_euler(r[c[4]], r[c[5]], r[c[6]]) * scenario.vehicle.nose_B);
+  }
+  // Sonar ranges as `docksim run` records them: range_<sensor>_<beam>, all beams of a sensor.
+  for (std::size_t k = 0; k < scenario.sensors.size(); ++k) {
+    const SensorDef& d = scenario.sensors[k];
+    std::vector<int> cols;
+    for (int b = 0; b < d.sonar.beams; ++b) cols.push_back(column(table, "range_" + d.name + "_" + beam_index_text(b, d.sonar.beams)));
+    if (std::find(cols.begin(), cols.end(), -1) != cols.end()) continue;
+    TrajectoryData::SonarTrack track;
+    track.sensor = k;
+    for (const auto& r : table.rows) {
+      std::vector<double>& scan = track.ranges.emplace_back();
+      for (int col : cols) scan.push_back(r[col]);
+    }
+    traj.sonar.push_back(std::move(track));
   }
   return traj;
 }
@@ -133,6 +152,7 @@ RunListing list_run(const std::string& dir) {
     run.episode_files.push_back(f);
   }
   run.success.assign(files.size(), std::nullopt);
+  run.end_reasons.assign(files.size(), "");
 
   const fs::path summary = fs::path(dir) / "summary.json";
   if (!fs::exists(summary, ec)) return run;
@@ -143,6 +163,7 @@ RunListing list_run(const std::string& dir) {
   } catch (const nlohmann::json::exception& e) {
     throw LoadError({summary.string(), 0, 0}, "", std::string("not valid JSON: ") + e.what());
   }
+  if (j.contains("controller") && j["controller"].is_string()) run.controller = j["controller"].get<std::string>();
   if (j.contains("scenario") && j["scenario"].is_string()) {
     run.scenario_file = j["scenario"].get<std::string>();
     // A relative path is relative to where the run was started; failing that, to the run.
@@ -155,17 +176,75 @@ RunListing list_run(const std::string& dir) {
           !e.contains("success") || !e["success"].is_boolean())
         continue;
       const auto it = std::find(run.episodes.begin(), run.episodes.end(), e["episode"].get<int>());
-      if (it != run.episodes.end()) run.success[std::size_t(it - run.episodes.begin())] = e["success"].get<bool>();
+      if (it == run.episodes.end()) continue;
+      const std::size_t i = std::size_t(it - run.episodes.begin());
+      run.success[i] = e["success"].get<bool>();
+      for (const char* key : {"reason", "end"})  // the end of the episode, under either name
+        if (e.contains(key) && e[key].is_string()) run.end_reasons[i] = e[key].get<std::string>();
     }
   return run;
 }
 
+namespace {
+
+// Contact rows of DIR/events.csv (episode,t,event,x,y,z,nx,ny,nz,impulse,speed,zone), by episode.
+std::map<int, std::vector<TrajectoryData::Contact>> read_contacts(const std::string& dir) {
+  std::map<int, std::vector<TrajectoryData::Contact>> out;
+  const fs::path path = fs::path(dir) / "events.csv";
+  std::error_code ec;
+  if (!fs::exists(path, ec)) return out;
+  std::ifstream in(path);
+  std::string line;
+  int line_no = 0;
+  const std::string header = "episode,t,event,x,y,z,nx,ny,nz,impulse,speed,zone";
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line_no == 1) {
+      if (line != header)
+        throw LoadError({path.string(), 1, 1}, "header", fmt::format("unexpected header (expected {})", header));
+      continue;
+    }
+    if (line.empty()) continue;
+    std::vector<std::string> f;
+    std::size_t pos = 0;
+    for (std::size_t comma; (comma = line.find(',', pos)) != std::string::npos; pos = comma + 1)
+      f.push_back(line.substr(pos, comma - pos));
+    f.push_back(line.substr(pos));
+    if (f.size() != 12)
+      throw LoadError({path.string(), line_no, 1}, "",
+                      fmt::format("expected 12 fields (got {})", f.size()));
+    if (f[2] != "contact") continue;
+    auto number = [&](int k) {
+      double v = 0;
+      const auto [end, err] = std::from_chars(f[k].data(), f[k].data() + f[k].size(), v);
+      if (err != std::errc() || end != f[k].data() + f[k].size() || !std::isfinite(v))
+        throw LoadError({path.string(), line_no, k + 1}, kEventColumns[k],
+                        fmt::format("expected a finite number (got '{}')", f[k]));
+      return v;
+    };
+    TrajectoryData::Contact c;
+    c.t = number(1);
+    c.p_W = Eigen::Vector3d(number(3), number(4), number(5));
+    c.impulse = number(9);
+    c.speed = number(10);
+    c.zone = f[11];
+    out[int(number(0))].push_back(c);
+  }
+  return out;
+}
+
+}  // namespace
+
 std::vector<TrajectoryData> read_run(const RunListing& run, const ScenarioDef& scenario) {
+  const auto contacts = read_contacts(run.dir);
   std::vector<TrajectoryData> out;
   for (std::size_t i = 0; i < run.episode_files.size(); ++i) {
     out.push_back(read_trajectory(run.episode_files[i], scenario));
     out.back().episode = run.episodes[i];
     out.back().success = run.success[i];
+    out.back().controller = run.controller;
+    if (i < run.end_reasons.size()) out.back().end_reason = run.end_reasons[i];
+    if (auto it = contacts.find(run.episodes[i]); it != contacts.end()) out.back().contacts = it->second;
   }
   return out;
 }
