@@ -26,6 +26,11 @@ add_executable(docksim_bench_render render_bench.cpp)
 target_compile_definitions(docksim_bench_render PRIVATE DOCKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(docksim_bench_render PRIVATE docksim_scene benchmark::benchmark)
 
+# Episode videos on one core: a 150-step episode to MP4 at 1280x720 (and chase, and a small GIF).
+add_executable(docksim_bench_video video_bench.cpp)
+target_compile_definitions(docksim_bench_video PRIVATE DOCKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(docksim_bench_video PRIVATE docksim_scene benchmark::benchmark)
+
 # RL: TD3/SAC update cost, a PPO rollout + update, a 1e4-step TD3 training run.
 add_executable(docksim_bench_rl rl_bench.cpp)
 target_compile_definitions(docksim_bench_rl PRIVATE DOCKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# CLI tests of the pictures: render, run --snapshots, report and tools/plot_learning_curves.py,
-# run as a user runs them with no display; PNG content is checked with tests/render/png_probe.py.
+# CLI tests of the pictures: render (stills and --animate videos), run --snapshots and --videos,
+# report and tools/plot_learning_curves.py, run as a user runs them with no display; PNG content
+# is checked with tests/render/png_probe.py, videos with tests/render/video_probe.py.
 # Usage: DOCKSIM=path/to/docksim test_render_cli.sh REPO_ROOT
 set -u
 source "$(dirname "$0")/lib.sh"
@@ -25,7 +26,8 @@ check "run --snapshots says where its pictures are" $?
 for n in 000 001 002; do check_size "episode snapshot" "$tmp/run/snapshots/episode_$n.png" 960 540; done
 check_size "overview" "$tmp/run/snapshots/overview.png" 1280 720
 docked=$(grep -c '"success": true' "$tmp/run/summary.json")
-[ "$docked" -gt 0 ] && [ "$(probe count "$tmp/run/snapshots/overview.png" $green)" -gt 20 ]
+"$bin" render --run "$tmp/run" --no-legend --no-vehicle --out "$tmp/overview_clean.png" > /dev/null  # no legend swatches
+[ "$docked" -gt 0 ] && [ "$(probe count "$tmp/overview_clean.png" $green)" -gt 20 ]
 check "docked episodes ($docked) end in green squares in the overview" $?
 
 # --- render: the scenario alone from every camera but chase; size honoured; not blank
@@ -42,7 +44,7 @@ check_size "odd size" "$tmp/odd.png" 333 177
 check_size "default size" "$tmp/default.png" 1280 720
 
 # --- a run directory in one figure; the scenario comes from its summary.json
-"$bin" render --run "$tmp/run" "${small[@]}" --out "$tmp/sub/dir/run_top.png" > "$tmp/log.txt"
+"$bin" render --run "$tmp/run" "${small[@]}" --no-legend --out "$tmp/sub/dir/run_top.png" > "$tmp/log.txt"
 check "render --run without a scenario, into a new directory" $?
 grep -q "3 trajectories, $docked docked" "$tmp/log.txt"
 check "render reports trajectories and docked count" $?
@@ -55,7 +57,8 @@ check "render chase at a time" $?
 "$bin" simulate "$veh" --actions "$demo" --mode planar --start -6,4,2,0,0,0 --out "$tmp/demo.csv" > /dev/null
 "$bin" render "$scen" --trajectory "$tmp/demo.csv" "${small[@]}" --out "$tmp/demo.png" > /dev/null
 check "render a simulate trajectory" $?
-[ "$(probe count "$tmp/demo.png" $red)" -gt 5 ] && [ "$(probe count "$tmp/demo.png" $green)" -eq 0 ]
+"$bin" render "$scen" --trajectory "$tmp/demo.csv" "${small[@]}" --no-legend --out "$tmp/demo_clean.png" > /dev/null
+[ "$(probe count "$tmp/demo_clean.png" $red)" -gt 5 ] && [ "$(probe count "$tmp/demo_clean.png" $green)" -eq 0 ]
 check "not docked: red end marker, no green" $?
 "$bin" render "$scen" --trajectory "$tmp/demo.csv" --time 5 "${small[@]}" --out "$tmp/t5.png" > /dev/null
 check "render --time" $?
@@ -72,6 +75,36 @@ check "--no-fog changes the picture" $?
   "${small[@]}" --out "$tmp/two.png" > "$tmp/log.txt"
 grep -q "2 trajectories" "$tmp/log.txt"
 check "several --trajectory files" $?
+
+# --- legends: on by default, --no-legend leaves them out
+"$bin" render "$scen" --trajectory "$tmp/demo.csv" "${small[@]}" --no-legend --out "$tmp/nolegend.png" > /dev/null
+check "render --no-legend" $?
+! cmp -s "$tmp/demo.png" "$tmp/nolegend.png"
+check "--no-legend changes the picture" $?
+
+# --- videos: MP4 and GIF read back by tests/render/video_probe.py (not by the libraries that wrote them)
+vprobe() { /usr/bin/python3 "$root/tests/render/video_probe.py" "$@"; }
+rows=$(grep -c '^[0-9]' "$tmp/demo.csv")  # one frame a control step, the first row to the last, + 1 s held
+"$bin" render "$scen" --trajectory "$tmp/demo.csv" --animate --size 320x180 --out "$tmp/vid/demo.mp4" > "$tmp/log.txt"
+check "render --animate to MP4" $?
+read -r w h frames codec <<< "$(vprobe mp4 "$tmp/vid/demo.mp4")"
+[ "$w $h" = "320 180" ] && [ "$frames" -eq $((rows - 1 + 10)) ] && [ "$codec" = avc1 ]
+check "MP4: 320x180, $((rows - 1 + 10)) frames, H.264 (got $w $h $frames $codec)" $?
+grep -q "$((rows - 1 + 10)) frames: .* at 10 fps, 5x real time, h264 (libx264)" "$tmp/log.txt"
+check "render --animate says frames, fps, speed and codec" $?
+"$bin" render "$scen" --trajectory "$tmp/demo.csv" --animate --size 320x180 --out "$tmp/vid/demo2.mp4" > /dev/null
+cmp -s "$tmp/vid/demo.mp4" "$tmp/vid/demo2.mp4"
+check "two MP4s of the same input are identical" $?
+"$bin" render "$scen" --trajectory "$tmp/demo.csv" --animate --camera chase --size 240x136 --fps 20 --speed 20 \
+  --out "$tmp/vid/demo.gif" > /dev/null
+check "render --animate to GIF (chase camera)" $?
+read -r w h frames colours <<< "$(vprobe gif "$tmp/vid/demo.gif")"
+[ "$w $h" = "240 136" ] && [ "$frames" -eq $(( (rows - 1 + 1) / 2 + 20 )) ] && [ "$colours" -eq 256 ]
+check "GIF: 240x136, one frame per second of episode + 1 s held at 20 fps (got $w $h $frames $colours)" $?
+"$bin" run "$scen" --episodes 1 --out "$tmp/vrun" --videos > "$tmp/log.txt" 2>&1
+check "run --videos" $?
+grep -q "wrote 1 videos in .*/videos/" "$tmp/log.txt" && [ "$(vprobe mp4 "$tmp/vrun/videos/episode_000.mp4" | cut -d' ' -f1-2)" = "1280 720" ]
+check "run --videos writes DIR/videos/episode_000.mp4 at 1280x720" $?
 
 # --- bad input: one clear message, exit status 2, nothing written
 printf 't,x,y,z,phi,theta,psi\n0,0,0,2,0,0,0\n0.5,1,abc,2,0,0,0\n' > "$tmp/bad.csv"
@@ -100,6 +133,26 @@ expect_error "no scenario" "give a SCENARIO file" "$bin" render --out "$never"
 expect_error "not a run directory" "not a run directory" "$bin" render "$scen" --run "$tmp" --out "$never"
 expect_error "missing scenario" "nope.yaml: cannot open file" "$bin" render "$tmp/nope.yaml" --out "$never"
 expect_error "no --out" "--out is required" "$bin" render "$scen"
+expect_error "video without --animate" "is a video: add --animate" "$bin" render "$scen" --trajectory "$tmp/demo.csv" --out "$tmp/never.mp4"
+expect_error "--animate into a PNG" "--animate writes a video, FILE.mp4 or FILE.gif" \
+  "$bin" render "$scen" --trajectory "$tmp/demo.csv" --animate --out "$never"
+expect_error "--fps without --animate" "--fps and --speed go with --animate" "$bin" render "$scen" --fps 5 --out "$never"
+expect_error "--fps out of range" "--fps: 0 is out of range (expected 1..60)" \
+  "$bin" render "$scen" --trajectory "$tmp/demo.csv" --animate --fps 0 --out "$tmp/never.mp4"
+expect_error "GIF --fps out of range" "--fps: 60 is out of range (expected 1..50)" \
+  "$bin" render "$scen" --trajectory "$tmp/demo.csv" --animate --fps 60 --out "$tmp/never.gif"
+expect_error "--speed 0" "--speed: 0 is out of range (expected > 0)" \
+  "$bin" render "$scen" --trajectory "$tmp/demo.csv" --animate --speed 0 --out "$tmp/never.mp4"
+expect_error "odd MP4 size" "--size: an MP4 needs an even width and height (got 333x177)" \
+  "$bin" render "$scen" --trajectory "$tmp/demo.csv" --animate --size 333x177 --out "$tmp/never.mp4"
+expect_error "--time with --animate" "--time is for a still picture" \
+  "$bin" render "$scen" --trajectory "$tmp/demo.csv" --animate --time 3 --out "$tmp/never.mp4"
+expect_error "--animate without a trajectory" "--animate needs a trajectory" "$bin" render "$scen" --animate --out "$tmp/never.mp4"
+expect_error "--episode without --run" "--episode picks an episode of --run DIR" "$bin" render "$scen" --episode 1 --out "$never"
+expect_error "--episode not in the run" "has no episode 7 (episodes/episode_007.csv)" \
+  "$bin" render --run "$tmp/run" --episode 7 --out "$never"
+[ -z "$(ls "$tmp" | grep -E 'never\.(mp4|gif)')" ]
+check "failed videos leave no output behind" $?
 [ ! -e "$never" ] && [ -z "$(ls "$tmp" | grep -F never.png.tmp)" ]
 check "failed renders leave no output behind" $?
 

@@ -103,7 +103,7 @@ void draw_triad(const ViewSetup& view, double cx, double cy, double L, int s, Te
       } else {
         disc(s * c, s * 0.35 * r, kOutline);
       }
-      draw_text(text, names[i], cx - tw / 2, cy + r + 0.4 * lh, px, colours[i], view, s);  // below the origin
+      draw_text(text, names[i], cx - r - 4 - tw, cy - lh / 2, px, colours[i], view, s);  // left of the origin
       continue;
     }
     const Eigen::Vector2d tip = c + L * d;

@@ -155,7 +155,7 @@ void set_figure_time(Figure& fig, const ScenarioDef& s, const std::vector<Trajec
   if (trajectories.size() == 1) {
     const TrajectoryData& traj = trajectories.front();
     if (traj.episode >= 0) a.title += fmt::format(" · episode {}", traj.episode);
-    a.time_stamp = fmt_time(t);
+    a.time_stamp = fmt_time(std::min(t, traj.t.back()));
     if (ended == 0) {
       a.banner = "not docked yet";
       a.banner_rgba = kBannerRunning;

@@ -305,9 +305,12 @@ Figure build_figure(const ScenarioDef& s, const std::vector<TrajectoryData>& tra
   if (o.vehicle_time && trajectories.empty())
     throw std::invalid_argument("--time needs a trajectory (--trajectory CSV or --run DIR)");
   double t = 0.0;
-  if (!trajectories.empty()) {
-    t = o.vehicle_time.value_or(trajectories.front().t.back());
+  if (o.vehicle_time) {
+    t = *o.vehicle_time;
     pose_at(trajectories.front(), t);  // throws for a time outside the first trajectory
+  } else if (!trajectories.empty()) {  // every path whole, the vehicle at the end of the first
+    t = trajectories.front().t.back();
+    for (const auto& traj : trajectories) t = std::max(t, traj.t.back());
   }
   set_figure_time(fig, s, trajectories, o, t);
   return fig;
