@@ -56,7 +56,7 @@ void swatch(const LegendEntry& e, double x, double y_mid, double w, double px, d
 void draw_legend(const std::vector<LegendEntry>& entries, const ViewSetup& view, double margin, int s,
                  TextPainter& text) {
   if (entries.empty()) return;
-  const int px = body_text_px(view);
+  const int px = std::max(9, int(std::lround(0.85 * body_text_px(view))));  // a little smaller than the title
   const double lh = 1.2 * line_height(text, px, s), pad = 0.5 * px, sw = 1.9 * px;
   const double room = view.height - 2 * margin - 2 * pad - 3.5 * px;  // below the top-right text
   std::size_t n = std::min(entries.size(), std::size_t(std::max(1.0, std::floor(room / lh))));

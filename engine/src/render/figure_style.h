@@ -32,7 +32,7 @@ inline const Eigen::Vector4f kBannerDocked{0.13f, 0.55f, 0.22f, 0.92f};
 inline const Eigen::Vector4f kBannerFailed{0.70f, 0.12f, 0.12f, 0.92f};
 inline const Eigen::Vector4f kBannerRunning{0.25f, 0.32f, 0.38f, 0.92f};
 
-// [px] radius of a contact disc: area proportional to the impulse, 7 px at 10 N s, 2..24 px.
+// [px] radius of a contact disc: area proportional to the impulse, 4 px at 10 N s, 1.5..16 px.
 float contact_radius_px(double impulse_Ns);
 
 // Legend lines of the static part of a figure (station, region, success zone, map, workspace,

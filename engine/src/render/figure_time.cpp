@@ -92,7 +92,7 @@ std::string fmt_time(double t) { return fmt::format("t = {:.1f} s", t); }
 }  // namespace
 
 float figure_detail::contact_radius_px(double impulse_Ns) {
-  return float(std::clamp(7.0 * std::sqrt(std::max(impulse_Ns, 0.0) / 10.0), 2.0, 24.0));
+  return float(std::clamp(4.0 * std::sqrt(std::max(impulse_Ns, 0.0) / 10.0), 1.5, 16.0));
 }
 
 void set_figure_time(Figure& fig, const ScenarioDef& s, const std::vector<TrajectoryData>& trajectories,
