@@ -186,7 +186,7 @@ TEST(FigureTime, SonarFanFromRecordedRangesOrRecomputed) {
 TEST(FigureTime, ContactsSizedByImpulseUpToTheTime) {
   const ScenarioDef& s = scenario("paper-2d");
   TrajectoryData run = straight_run(s);
-  run.contacts = {{2.0, Eigen::Vector3d(-2, 4, 2), 1.0, 0.3, "outside"}, {8.0, Eigen::Vector3d(1, 4, 2), 40.0, 0.9, "cone"}};
+  run.contacts = {{2.0, Eigen::Vector3d(-2, 4, 2), 4.0, 0.3, "outside"}, {8.0, Eigen::Vector3d(1, 4, 2), 40.0, 0.9, "cone"}};
   FigureOptions fo;
   fo.vehicle_time = 5.0;
   const Figure early = build_figure(s, {run}, fo);
@@ -194,8 +194,8 @@ TEST(FigureTime, ContactsSizedByImpulseUpToTheTime) {
   fo.vehicle_time.reset();
   const Figure late = build_figure(s, {run}, fo);
   ASSERT_EQ(late.scene.points.size(), 2u);
-  const double r1 = late.scene.points[0].radius_px, r40 = late.scene.points[1].radius_px;
-  EXPECT_NEAR(r40 / r1, std::sqrt(40.0), 1e-6);  // area proportional to the impulse
+  const double r4 = late.scene.points[0].radius_px, r40 = late.scene.points[1].radius_px;
+  EXPECT_NEAR(r40 / r4, std::sqrt(10.0), 1e-6);  // area proportional to the impulse
 }
 
 }  // namespace

@@ -166,7 +166,7 @@ Action add_render(CLI::App& app) {
       ->capture_default_str();
   app.add_option("--time", o->time,
                  "Time [s] shown: the vehicle there on the first trajectory, every path drawn up to it (default: "
-                 "the first trajectory's last row)");
+                 "every path whole, the vehicle at the first one's last row)");
   app.add_option("--episode", o->episode, "With --run: only this episode (NNN of episodes/episode_NNN.csv)");
   app.add_option("--size", o->size, "Image size WxH [px], each 1..8192")->capture_default_str();
   app.add_option("--samples", o->samples, "Anti-aliasing: supersampling per axis, 1..4")->capture_default_str();

@@ -31,7 +31,7 @@ int main(int argc, char** argv) {
   actions[eval] = docksim::cli::add_eval(*eval);
   auto* map_cmd = app.add_subcommand("map", "Build a scenario's occupancy map and write it as an OctoMap .bt file");
   actions[map_cmd] = docksim::cli::add_map(*map_cmd);
-  auto* render = app.add_subcommand("render", "Draw a scenario and trajectories off screen to a PNG file");
+  auto* render = app.add_subcommand("render", "Draw a scenario and trajectories off screen to a PNG file, or a video (MP4, GIF) with --animate");
   actions[render] = docksim::cli::add_render(*render);
   auto* report = app.add_subcommand("report", "Write a Markdown report of a run directory with its figures");
   actions[report] = docksim::cli::add_report(*report);

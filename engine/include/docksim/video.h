@@ -8,7 +8,7 @@
 //        channel) over the first frame and the palette hints, each pixel mapped to its nearest
 //        palette colour (no dithering); after the first frame only the rectangle that changed is
 //        stored, unchanged pixels transparent (index 255); loops forever. Frame delays are
-//        1/100 s units, rounded without drift (fps 30 shows 3, 3, 4, ... cs).
+//        1/100 s units, rounded without drift (fps 30 shows 3, 4, 3, 3, 4, 3, ... cs).
 // Deterministic: the same frames give the same bytes. The file is written under a temporary name
 // next to the target and renamed over it by finish(); a writer destroyed before finish() removes
 // the temporary. The libraries' types stay inside engine/src/video (one file each).
