@@ -7,9 +7,12 @@
 //                                       target: <= 15 s of wall time)
 //   BM_EpisodeVideo/mp4_chase_1280x720  the same with the chase camera (the view moves)
 //   BM_EpisodeVideo/gif_top_480x270     the README's kind of GIF
-// Wall-clock seconds per video; "frames" = frames per second of wall time.
+// Wall-clock seconds per video; "frames" = frames per second of wall time; "process_cpu_s" = CPU
+// seconds of every thread of the process per video (getrusage), which is the wall time on an idle
+// core: on a shared machine the wall time includes waiting for the pinned core.
 #include <benchmark/benchmark.h>
 #include <sched.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -36,6 +39,12 @@ void pin_to_one_core() {
     }
 }
 
+double process_cpu_s() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
 void BM_EpisodeVideo(benchmark::State& st, CameraDef::Kind camera, int w, int h, const char* ext) {
   const std::vector<TrajectoryData> episode = {bench::trajectories().front()};
   FigureVideoOptions o;
@@ -44,7 +53,13 @@ void BM_EpisodeVideo(benchmark::State& st, CameraDef::Kind camera, int w, int h,
   o.height = h;
   const std::string path = "/tmp/docksim_video_bench_" + std::to_string(::getpid()) + "." + ext;
   FigureVideoResult r;
-  for (auto _ : st) r = write_figure_video(bench::scenario(), episode, o, path);
+  double cpu_s = 0;
+  for (auto _ : st) {
+    const double before = process_cpu_s();
+    r = write_figure_video(bench::scenario(), episode, o, path);
+    cpu_s += process_cpu_s() - before;
+  }
+  st.counters["process_cpu_s"] = cpu_s / double(st.iterations());
   std::remove(path.c_str());
   st.counters["frames"] = benchmark::Counter(double(r.frames) * double(st.iterations()), benchmark::Counter::kIsRate);
   st.SetLabel(r.codec + ", " + std::to_string(r.frames) + " frames");
