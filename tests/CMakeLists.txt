@@ -54,6 +54,17 @@ add_test(NAME map_cli_tests
   COMMAND ${CMAKE_COMMAND} -E env DOCKSIM=$<TARGET_FILE:docksim_cli>
           bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_map_cli.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(map_cli_tests PROPERTIES LABELS cli)
+# docksim_cli_test(NAME SCRIPT [ARGS...]): tests/cli/SCRIPT REPO_ROOT ARGS... with DOCKSIM set, label cli.
+function(docksim_cli_test name script)
+  add_test(NAME ${name}
+    COMMAND ${CMAKE_COMMAND} -E env DOCKSIM=$<TARGET_FILE:docksim_cli>
+            bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/${script} ${PROJECT_SOURCE_DIR} ${ARGN})
+  set_tests_properties(${name} PROPERTIES LABELS cli)
+endfunction()
+docksim_cli_test(report_timeseries_tests test_report_timeseries.sh)
+# cmake --install into a temporary prefix, moved, run from another directory (needs the whole
+# build: the CLI and, when DOCKSIM_PYTHON, the extension).
+docksim_cli_test(install_tests test_install.sh ${CMAKE_BINARY_DIR} ${DOCKSIM_PYTHON})
 
 # Golden hashes hold for the -O3 -march=native release flavour only (see test_determinism.cpp).
 if(DOCKSIM_NATIVE AND CMAKE_BUILD_TYPE STREQUAL "Release")

@@ -7,6 +7,7 @@
 
 #include "commands.h"
 #include "controllers.h"
+#include "data_dir.h"
 #include "docksim/error.h"
 #include "docksim/figure_video.h"
 #include "docksim/scene_builder.h"
@@ -19,7 +20,7 @@ namespace docksim::cli {
 namespace {
 
 struct RunOptions {
-  std::string scenario = std::string(DOCKSIM_SOURCE_DIR) + "/scenarios/paper-2d.yaml";
+  std::string scenario = data_path("scenarios/paper-2d.yaml");
   std::string controller = "baseline";
   int episodes = 10;
   std::optional<std::uint64_t> seed;

@@ -62,7 +62,7 @@ std::pair<double, double> read_range(const YamlNode& n, double lo_bound, double 
 }
 
 GaussMarkovDef read_gauss_markov(const YamlNode& n) {
-  n.check_keys({"mean", "min", "max", "mu", "noise"});
+  n.check_keys({"mean", "min", "max", "mu", "noise", "initial"});
   GaussMarkovDef g;
   g.mean = n["mean"].as_double();
   g.min = n.get_double("min", g.mean);
@@ -71,6 +71,13 @@ GaussMarkovDef read_gauss_markov(const YamlNode& n) {
   g.noise = n.has("noise") ? n["noise"].as_double(0, kInf) : 0.0;
   if (!(g.min <= g.mean && g.mean <= g.max))
     n.fail(fmt::format("expected min <= mean <= max (got min {:g}, mean {:g}, max {:g})", g.min, g.mean, g.max));
+  if (n.has("initial")) {
+    const std::string initial = n["initial"].as_string();
+    if (initial == "uniform") g.uniform_initial = true;
+    else if (initial != "mean") n["initial"].fail(fmt::format("unknown initial value (got '{}', expected mean or uniform)", initial));
+    if (g.uniform_initial && !(g.min < g.max))
+      n["initial"].fail(fmt::format("uniform needs min < max (got min {:g}, max {:g})", g.min, g.max));
+  }
   return g;
 }
 
@@ -225,9 +232,22 @@ StationDef read_station(const YamlNode& n, const fs::path& dir) {
   return s;
 }
 
+ShapingDef read_shaping(const YamlNode& n) {
+  n.check_keys({"type", "weight", "gamma"});
+  ShapingDef s;
+  const std::string type = n.get_string("type", "docking_axis");
+  if (type == "none") return s;
+  if (type != "docking_axis") n["type"].fail(fmt::format("unknown shaping (got '{}', expected docking_axis or none)", type));
+  s.type = ShapingType::kDockingAxis;
+  if (!n.has("weight")) n.fail("docking_axis shaping needs a weight (per radian of the nose's angle off the docking axis, e.g. 100)");
+  s.weight = n["weight"].as_double(0, kInf, /*lo_open=*/true);
+  if (n.has("gamma")) s.gamma = n["gamma"].as_double(0, 1, /*lo_open=*/true);  // the agent's discount factor
+  return s;
+}
+
 RewardDef read_reward(const YamlNode& n) {
   n.check_keys({"type", "w_distance_outside", "w_distance_inside", "w_thrust", "w_y", "w_yaw", "w_z", "w_pitch",
-                "goal", "violation", "w_distance"});
+                "goal", "violation", "w_distance", "shaping"});
   RewardDef r;
   const std::string type = n.get_string("type", "continuous");
   if (type == "continuous") r.type = RewardType::kContinuous;
@@ -251,6 +271,7 @@ RewardDef read_reward(const YamlNode& n) {
   }
   if (auto x = n.find("goal")) r.goal = x->as_double();
   if (auto x = n.find("violation")) r.violation = x->as_double();
+  if (auto x = n.find("shaping")) r.shaping = read_shaping(*x);
   return r;
 }
 
