@@ -93,7 +93,7 @@ def evaluate(docksim):
         for name, _, what in controllers():
             out = os.path.join(OUT, cond, name)
             cmd = [docksim, "eval", what, "--scenario", scen, "--protocol", "full", "--episodes", str(EPISODES),
-                   "--seed", str(SEED), "--out", out]
+                   "--seed", str(SEED), "--out", out, "--force"]
             print(" ".join(os.path.relpath(c, ROOT) if c.startswith(ROOT) else c for c in cmd), flush=True)
             subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
 
