@@ -69,31 +69,6 @@ double finish(std::vector<RewardTerm>& terms, std::initializer_list<double> valu
   return sum;
 }
 
-double base_reward(const RewardDef& def, const RewardInputs& in, std::vector<RewardTerm>& terms);
-
-}  // namespace
-
-std::vector<std::string> reward_term_names(const RewardDef& def, Mode mode) {
-  std::vector<std::string> names = base_term_names(def, mode);
-  if (def.shaping.type != ShapingType::kNone) names.push_back("r_shaping");
-  return names;
-}
-
-std::vector<RewardTerm> reward_terms(const RewardDef& def, Mode mode) {
-  std::vector<RewardTerm> terms;
-  for (auto& n : reward_term_names(def, mode)) terms.push_back({n, 0.0});
-  return terms;
-}
-
-double reward(const RewardDef& def, const RewardInputs& in, std::vector<RewardTerm>& terms) {
-  const double base = base_reward(def, in, terms);
-  if (def.shaping.type == ShapingType::kNone) return base;
-  DOCKSIM_DEMAND(!terms.empty() && terms.back().name == "r_shaping");
-  terms.back().value = in.shaping;
-  return base + in.shaping;
-}
-
-namespace {
 
 double base_reward(const RewardDef& def, const RewardInputs& in, std::vector<RewardTerm>& terms) {
   const Vec3& r = in.nose_rel_S;
@@ -141,5 +116,25 @@ double base_reward(const RewardDef& def, const RewardInputs& in, std::vector<Rew
 }
 
 }  // namespace
+
+std::vector<std::string> reward_term_names(const RewardDef& def, Mode mode) {
+  std::vector<std::string> names = base_term_names(def, mode);
+  if (def.shaping.type != ShapingType::kNone) names.push_back("r_shaping");
+  return names;
+}
+
+std::vector<RewardTerm> reward_terms(const RewardDef& def, Mode mode) {
+  std::vector<RewardTerm> terms;
+  for (auto& n : reward_term_names(def, mode)) terms.push_back({n, 0.0});
+  return terms;
+}
+
+double reward(const RewardDef& def, const RewardInputs& in, std::vector<RewardTerm>& terms) {
+  const double base = base_reward(def, in, terms);
+  if (def.shaping.type == ShapingType::kNone) return base;
+  DOCKSIM_DEMAND(!terms.empty() && terms.back().name == "r_shaping");
+  terms.back().value = in.shaping;
+  return base + in.shaping;
+}
 
 }  // namespace docksim
