@@ -11,7 +11,7 @@ quadratic) all 20 % lower or 20 % higher than the controllers were built for.
 Writes results/robustness/<condition>/<controller>/eval_full.json (docksim eval) and
 results/robustness/robustness.md. The perturbed vehicles and scenarios are generated into
 results/robustness/scenarios/. Every success is re-checked from the episode's final nose position
-(inside the bore: x in [-1.8, 0], |y| <= 0.16 m): a success flag whose nose is not in the bore is
+(inside the scenario's capture volume, read by check_final_noses.capture_test: the bore, x in [-1.8, 0], |y| <= 0.16 m): a success flag whose nose is not in the bore is
 reported in the table's last column.
 """
 import argparse
@@ -21,11 +21,12 @@ import os
 import subprocess
 import sys
 
+from check_final_noses import capture_test
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 OUT = os.path.join(ROOT, "results", "robustness")
 SCALED_KEYS = ("added_mass", "linear_damping", "forward_speed_damping", "quadratic_damping")
 EPISODES, SEED = 100, 2000
-BORE_X, BORE_R = (-1.8, 0.0), 0.16  # the shipped funnel's capture volume (scenarios/paper-2d.yaml)
 
 
 def scaled_vehicle_text(text, factor):
@@ -105,14 +106,11 @@ def field(rec, *names):
     raise KeyError(names)
 
 
-def in_bore(nose):
-    return BORE_X[0] <= nose[0] <= BORE_X[1] and abs(nose[1]) <= BORE_R
-
-
 def table():
     rows = ["| condition | controller | docked / 100 | steps to goal | contacts per episode | largest impulse [N s] | thrust impulse [N s] | flag without nose in bore |",
             "|---|---|---|---|---|---|---|---|"]
-    for cond, cond_text, _ in conditions():
+    for cond, cond_text, scen in conditions():
+        in_capture = capture_test(scen)
         for name, ctrl_text, _ in controllers():
             path = os.path.join(OUT, cond, name, "eval_full.json")
             if not os.path.exists(path):
@@ -121,7 +119,7 @@ def table():
             run = json.load(open(path))["runs"][0]
             recs = run["records"]
             docked = sum(1 for r in recs if r["success"])
-            wrong = sum(1 for r in recs if r["success"] and not in_bore(r["final_nose_m"]))
+            wrong = sum(1 for r in recs if r["success"] and not in_capture(r["final_nose_m"]))
             steps = [r["steps"] for r in recs if r["success"]]
             mean_steps = f"{sum(steps) / len(steps):.1f}" if steps else "–"
             contacts = sum(r["contacts"] for r in recs) / len(recs)
