@@ -257,3 +257,47 @@ TEST(Env, ShapingTelescopesAndLeavesTheOtherTermsAlone) {
     }
   }
 }
+
+const char* const kPaperTask = "  actuated: [surge, lat_rear, lat_front]\n  workspace: {x: [-9, 9], y: [-9, 9]}\n";
+
+// Divergence is an outcome (issue 16): a current no vehicle survives makes the physics run away
+// in the very first step. The episode must end there with reason "diverged", one step taken, a
+// finite state (the step's start) and finite totals — not an empty reason and 0 steps, as when
+// the reason was cleared for every state still at step 0.
+TEST(Env, DivergenceAtTheFirstStepEndsTheEpisodeAsDiverged) {
+  const std::string yaml = test::scenario_yaml(kPaperTask) + "current: {type: constant, velocity: [1.0e6, 0.0, 0.0]}\n";
+  DockingEnv env(std::make_shared<const ScenarioDef>(test::scenario_from_yaml("diverge.yaml", yaml)));
+  const StepResult start = env.reset(1);
+  const Vec6 eta0 = eta(env.state());
+  const StepResult r = env.step(std::vector<double>{1.0, 0.0, 0.0});
+  EXPECT_TRUE(r.terminated);
+  EXPECT_FALSE(r.truncated);
+  EXPECT_EQ(r.info.reason, EndReason::kDiverged);
+  EXPECT_STREQ(to_string(r.info.reason), "diverged");
+  EXPECT_EQ(r.info.steps, 1);
+  EXPECT_FALSE(r.info.success);
+  EXPECT_EQ(r.reward, 0.0);
+  EXPECT_EQ(env.state().status, SimStatus::kDiverged);
+  EXPECT_NE(env.state().warning.find("diverged at t = 0.010 s"), std::string::npos) << env.state().warning;
+  EXPECT_EQ(eta(env.state()), eta0);  // the last finite state: the step's start
+  EXPECT_TRUE(std::isfinite(r.info.thrust_energy));
+  EXPECT_EQ(r.info.thrust_energy, 0.0);  // nothing of the runaway substeps is kept
+  for (float x : r.obs) EXPECT_TRUE(std::isfinite(x));
+  // A new episode starts clean: reason none, step 0.
+  const StepResult again = env.reset(2);
+  EXPECT_EQ(again.info.reason, EndReason::kNone);
+  EXPECT_EQ(again.info.steps, 0);
+  (void)start;
+}
+
+// The same through the rollout every command uses (docksim run, eval): the record says diverged.
+TEST(Env, ADivergedEpisodeIsRecordedAsDiverged) {
+  const std::string yaml = test::scenario_yaml(kPaperTask) + "current: {type: constant, velocity: [0.0, 1.0e6, 0.0]}\n";
+  DockingEnv env(std::make_shared<const ScenarioDef>(test::scenario_from_yaml("diverge-y.yaml", yaml)));
+  agents::BaselineController baseline(env);
+  const agents::EpisodeRecord rec = agents::run_episode(env, baseline, 4);
+  EXPECT_EQ(rec.reason, EndReason::kDiverged);
+  EXPECT_EQ(rec.steps, 1);
+  EXPECT_FALSE(rec.success);
+  EXPECT_TRUE(rec.final_nose.allFinite());
+}

@@ -44,7 +44,10 @@ void print_table(const std::vector<agents::EpisodeRecord>& recs, const agents::R
                   r.thrust_energy);
   }
   std::printf("\n%-26s %d/%d (%.1f%%)\n", "docked", s.docked, s.episodes, 100.0 * s.success_rate);
-  std::printf("%-26s %.1f steps (%.1f s)\n", "mean steps to goal", s.mean_steps_to_goal, s.mean_time_to_goal);
+  if (s.docked > 0)
+    std::printf("%-26s %.1f steps (%.1f s)\n", "mean steps to goal", s.mean_steps_to_goal, s.mean_time_to_goal);
+  else
+    std::printf("%-26s - (no episode docked)\n", "mean steps to goal");
   std::printf("%-26s %s m/s (nose, entering the success pose)\n", "mean arrival speed", f1(s.mean_arrival_speed).c_str());
   std::printf("%-26s %.1f +- %.1f\n", "return", s.mean_return, s.std_return);
   const auto z = [&](ContactZone k) { return s.mean_by_zone[static_cast<std::size_t>(k)]; };
@@ -83,6 +86,9 @@ int run(const RunOptions& o) {
                                      writer.record(e, r, a);
                                    });
     rec.index = k;
+    if (rec.reason == EndReason::kDiverged)
+      std::fprintf(stderr, "warning: episode %d: %s (step %d; its trajectory ends at the last finite state)\n", k,
+                   env.state().warning.c_str(), rec.steps);
     writer.end_episode(rec, env);
     records.push_back(rec);
     int docked = 0;

@@ -28,7 +28,7 @@ void RunWriter::begin_episode(const DockingEnv& env, int index) {
   write_csv_header(episode_file_->out(), cols);
 }
 
-void RunWriter::record(const DockingEnv& env, const StepResult& r, std::span<const double> action) {
+void RunWriter::write_row(const DockingEnv& env, const StepResult& r, std::span<const double> action) {
   auto& out = episode_file_->out();
   write_trajectory_values(out, env.state());
   for (std::size_t i = 0; i < n_actions_; ++i) out << ',' << format_double(action.empty() ? 0.0 : action[i]);
@@ -39,6 +39,12 @@ void RunWriter::record(const DockingEnv& env, const StepResult& r, std::span<con
   for (std::size_t k = 0; k < env.sensor_count(); ++k)
     for (double range : env.sonar_scan(k).ranges) out << ',' << format_double(range);
   out << '\n';
+}
+
+void RunWriter::record(const DockingEnv& env, const StepResult& r, std::span<const double> action) {
+  // A diverged step left the state at the step's start (simulator.h): no row for it, so the
+  // trajectory ends at the last finite state; events.csv says "diverged".
+  if (env.state().status == SimStatus::kOk) write_row(env, r, action);
   for (const ContactEvent& c : env.state().contact_events)
     event_rows_.push_back(fmt::format("{},{},contact,{},{},{},{},{},{},{},{},{}", episode_, format_double(c.t),
                                       format_double(c.point_W.x()), format_double(c.point_W.y()),

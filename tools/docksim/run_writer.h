@@ -29,6 +29,7 @@ class RunWriter {
   const std::string& dir() const { return dir_; }
 
  private:
+  void write_row(const DockingEnv& env, const StepResult& r, std::span<const double> action);  // one trajectory row
   std::string dir_;
   std::unique_ptr<AtomicFile> episode_file_;
   std::vector<std::string> event_rows_;

@@ -49,8 +49,10 @@ class Simulator {
   State initial_state(const Vec6& eta0, const Vec6& nu0, std::uint64_t seed) const;
 
   // Advances s by one control step with the normalised commands (one per thruster, clipped
-  // to [-1, 1]; non-finite commands throw std::invalid_argument). A non-finite or runaway
-  // state sets s.status = kDiverged and s.warning and leaves s frozen.
+  // to [-1, 1]; non-finite commands throw std::invalid_argument). A step whose state turns
+  // non-finite or runs away leaves s as it was at the step's start (pose, rotors, current,
+  // thrust and energy totals, step count and time: the last finite state) with
+  // s.status = kDiverged and s.warning (when and why); later steps leave it frozen.
   void step(State& s, std::span<const double> commands);
 
   const Model& model() const { return *model_; }
@@ -60,13 +62,14 @@ class Simulator {
   // The substeps of one control step, through Bullet's world or the free path; false if the
   // state diverged. swept (free path) grows to the hull's bounds after every substep.
   bool run_substeps(State& s, bool free, Eigen::AlignedBox3d* swept);
+  void mark_diverged(State& s) const;  // s back to saved_, status kDiverged, s's warning kept
   Eigen::AlignedBox3d hull_box(const BodyState& b) const;   // the hull capsule's bounds [m]
   Eigen::AlignedBox3d reach_box(const BodyState& b) const;  // where it might get this step
 
   std::shared_ptr<const Model> model_;
   std::unique_ptr<PhysicsWorld> world_;
   double max_accel_ = 0.0;  // [m/s^2] reach_box's bound
-  State saved_;             // the state before a free step, to redo it with Bullet
+  State saved_;             // the state at the step's start: to redo a free step with Bullet, and what a diverged step leaves
 };
 
 }  // namespace docksim

@@ -130,6 +130,9 @@ void Simulator::step(State& s, std::span<const double> commands) {
     s.commands[i] = std::clamp(commands[i], -1.0, 1.0);
   }
   if (s.status != SimStatus::kOk) return;
+  // The state at the start of the step: a step that diverges leaves it (finite, with its thrust
+  // and energy totals), marked diverged, and the free path's fallback redoes the step from it.
+  saved_ = s;
 
   world_->load(s.body);
   if (s.step == 0 && s.t == 0.0) world_->clear_contacts();  // a fresh episode keeps no contact cache
@@ -138,7 +141,6 @@ void Simulator::step(State& s, std::span<const double> commands) {
   // substep stayed clear of them, else the step is redone with Bullet from the saved state.
   const bool statics = world_->has_statics();
   bool free = m.sim.free_motion && (!statics || world_->clear_of_statics(reach_box(s.body)));
-  if (free && statics) saved_ = s;
   if (free) {
     Eigen::AlignedBox3d swept = statics ? hull_box(s.body) : Eigen::AlignedBox3d();
     const bool ok = run_substeps(s, true, statics ? &swept : nullptr);
@@ -148,13 +150,24 @@ void Simulator::step(State& s, std::span<const double> commands) {
       world_->load(s.body);
       free = false;
     } else if (!ok) {
+      mark_diverged(s);
       return;
     }
   }
   s.free_step = free;
-  if (!free && !run_substeps(s, false, nullptr)) return;
+  if (!free && !run_substeps(s, false, nullptr)) {
+    mark_diverged(s);
+    return;
+  }
   s.step += 1;
   s.t = static_cast<double>(s.step) * m.sim.control_step;
+}
+
+void Simulator::mark_diverged(State& s) const {
+  std::string why = std::move(s.warning);
+  s = saved_;
+  s.status = SimStatus::kDiverged;
+  s.warning = std::move(why);
 }
 
 bool Simulator::run_substeps(State& s, bool free, Eigen::AlignedBox3d* swept) {
@@ -192,9 +205,9 @@ bool Simulator::run_substeps(State& s, bool free, Eigen::AlignedBox3d* swept) {
     current_advance(m.current, s.current, h);
     s.current_W = current_velocity_W(m.current, s.current);
     if (!body_is_sane(s.body)) {
-      s.body = before;
+      s.body = before;  // the whole state goes back to the step's start (mark_diverged)
       s.status = SimStatus::kDiverged;
-      s.warning = fmt::format("physics diverged at t = {:.3f} s (non-finite or runaway velocity)", s.t + k * h);
+      s.warning = fmt::format("physics diverged at t = {:.3f} s (non-finite or runaway velocity)", s.t + (k + 1) * h);
       return false;
     }
   }

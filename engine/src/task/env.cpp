@@ -141,6 +141,8 @@ StepResult DockingEnv::start(const Vec3& p_S, double yaw_S, std::uint64_t curren
   state_ = sim_->initial_state(eta0, Vec6::Zero(), current_seed);
   success_->reset();
   info_.contact = ContactQuality{};
+  info_.reason = EndReason::kNone;  // (not by step == 0 in observe: a first step can diverge)
+  for (auto& term : info_.reward_terms) term.value = 0.0;
   if (sensors_) sensors_->reset(derive_seed(current_seed, /*stream: range noise*/ 3));
   return observe(0.0, false, false);
 }
@@ -240,7 +242,8 @@ StepResult DockingEnv::observe(double reward_value, bool terminated, bool trunca
   }
   for (std::size_t i = 0; i < out.obs.size(); ++i) out.obs[i] = std::clamp(out.obs[i], obs_space_.low[i], obs_space_.high[i]);
 
-  info_.steps = static_cast<int>(state_.step);
+  // A diverged step leaves the state at its start (simulator.h): the episode still took it.
+  info_.steps = static_cast<int>(state_.step) + (state_.status != SimStatus::kOk ? 1 : 0);
   info_.distance = six ? rel.norm() : std::hypot(rel.x(), rel.y());
   const DockingDef& dock = scenario_->station.docking;
   info_.inside_region = in_docking_region(dock, rel + dock.goal_S, mode);
@@ -250,10 +253,6 @@ StepResult DockingEnv::observe(double reward_value, bool terminated, bool trunca
   info_.success = info_.reason == EndReason::kDocked;
   info_.thrust_impulse = state_.thrust_impulse;
   info_.thrust_energy = state_.thrust_energy;
-  if (state_.step == 0) {
-    info_.reason = EndReason::kNone;
-    for (auto& term : info_.reward_terms) term.value = 0.0;
-  }
   out.reward = reward_value;
   out.terminated = terminated;
   out.truncated = truncated;
