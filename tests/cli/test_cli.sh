@@ -37,6 +37,12 @@ expect_error "command out of range" "range.csv:3: surge: command out of range (g
 printf 'surge\n0.5\nabc\n' > "$tmp/nan.csv"
 expect_error "non-numeric command" "nan.csv:3:1: surge: expected a finite number (got 'abc')" \
   "$bin" simulate "$veh" --actions "$tmp/nan.csv" --out "$tmp/never.csv"
+printf 'surge,surge\n1,0\n' > "$tmp/dup_col.csv"
+expect_error "duplicated thruster column" "dup_col.csv:1: header: thruster column 'surge' given twice (columns 1 and 2" \
+  "$bin" simulate "$veh" --actions "$tmp/dup_col.csv" --out "$tmp/never.csv"
+sed 's/name: lat_rear,/name: "lat,rear",/' "$veh" > "$tmp/comma_vehicle.yaml"
+expect_error "a thruster name with a comma" "comma_vehicle.yaml:34:12: thrusters[1].name: a thruster name may hold letters, digits and '_' only (got 'lat,rear')" \
+  "$bin" simulate "$tmp/comma_vehicle.yaml" --actions "$demo" --out "$tmp/never.csv"
 printf 'surge,lat_rear\n0.5\n' > "$tmp/cols.csv"
 expect_error "wrong column count" "cols.csv:2:1: wrong number of columns (got 1, expected 2 as in the header)" \
   "$bin" simulate "$veh" --actions "$tmp/cols.csv" --out "$tmp/never.csv"

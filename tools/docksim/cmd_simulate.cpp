@@ -47,7 +47,12 @@ std::vector<std::vector<double>> read_actions(const std::string& path, const Veh
                       fmt::format("unknown thruster column '{}'{} (expected thruster names of {}: {})", t.header[c],
                                   hint.empty() ? "" : " (did you mean '" + hint + "'?)", v.name, list));
     }
-    column_of[static_cast<std::size_t>(it - names.begin())] = static_cast<int>(c);
+    const auto i = static_cast<std::size_t>(it - names.begin());
+    if (column_of[i] >= 0)
+      throw LoadError({path, 1, 0}, "header",
+                      fmt::format("thruster column '{}' given twice (columns {} and {}; expected each thruster at "
+                                  "most once)", t.header[c], column_of[i] + 1, c + 1));
+    column_of[i] = static_cast<int>(c);
   }
   if (t.rows.empty()) throw LoadError({path, 2, 1}, "", "no action rows (expected one row per control step)");
   std::vector<std::vector<double>> out;

@@ -1,5 +1,6 @@
 // Reads range sensor definitions (format: assets/vehicles/README.md, "Sensors").
 #include "vehicle/sensor_yaml.h"
+#include "vehicle/column_name.h"
 
 #include <algorithm>
 #include <cmath>
@@ -24,19 +25,13 @@ double read_angle(const YamlNode& n, const std::string& key, double fallback, st
   return fallback;
 }
 
-bool valid_name(const std::string& name) {
-  return !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
-    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
-  });
-}
-
 SensorDef read_sensor(const YamlNode& n, bool uuv) {
   n.check_keys({"name", "type", "pose", "beams", "fov", "fov_deg", "max_range", "range_noise_std", "update_rate_hz"});
   SensorDef s;
   SonarDef& d = s.sonar;
   if (auto name = n.find("name")) {
     s.name = name->as_string();
-    if (!valid_name(s.name))
+    if (!is_column_name(s.name))
       name->fail(fmt::format("a sensor name may hold letters, digits and '_' only (got '{}'): it names observation "
                              "entries and CSV columns", s.name));
   }

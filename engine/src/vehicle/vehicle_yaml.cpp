@@ -8,6 +8,7 @@
 
 #include "docksim/vehicle.h"
 #include "io/yaml_reader.h"
+#include "vehicle/column_name.h"
 #include "vehicle/sensor_yaml.h"
 
 namespace docksim {
@@ -90,6 +91,9 @@ ThrusterDef read_thruster(const YamlNode& n, bool uuv) {
   n.check_keys({"name", "position", "direction", "max_rpm", "thrust_coefficient", "max_thrust", "dynamics"});
   ThrusterDef t;
   t.name = n["name"].as_string();
+  if (!is_column_name(t.name))
+    n["name"].fail(fmt::format("a thruster name may hold letters, digits and '_' only (got '{}'): it names CSV columns "
+                               "(rpm_<name>, cmd_<name>) and task.actuated entries", t.name));
   t.position_B = to_sname(n["position"].as_vec3(), uuv);
   Vec3 d = to_sname(n["direction"].as_vec3(), uuv);
   if (d.norm() < 1e-9) n["direction"].fail("direction is the zero vector (expected a unit vector)");
