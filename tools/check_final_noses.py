@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Re-checks docksim eval's success flags from a second side: for every episode record of every
 eval*.json under the given directories, is the final nose position inside the scenario's capture
-volume (read from the scenario file the JSON names)? A success flag whose nose is not inside, or
+volume (read from the scenario file the JSON names; for a scenario without one, scored with the
+paper's box, inside that box)? A success flag whose nose is not inside, or
 an episode that ends inside but unflagged (possible: the heading or pitch tolerance, or the time
 limit in the pose), is counted. Heading and pitch are not in the records, so this checks the
 position only.
@@ -18,9 +19,31 @@ import sys
 import yaml
 
 
+def paper_box_test(s):
+    """The paper's open-water box (scenarios/README.md "paper_box"): the nose in the docking region
+    with x - goal_x in x_range, |y - goal_y| <= y_tolerance (and |z - goal_z| <= z_tolerance in 6
+    DOF). Positions only, like the capture test."""
+    six = s.get("mode", "planar") != "planar"
+    dock = s["station"].get("docking", {})
+    succ = dock.get("success", {})
+    region = dock.get("region", {})
+    length = region.get("length", 3.5)
+    ty, tz = math.tan(region.get("half_angle_y", 0.4)), math.tan(region.get("half_angle_z", 0.3))
+    x0, x1 = succ.get("x_range", [-1.0, 0.0])
+    ytol, ztol = succ.get("y_tolerance", 1.0), succ.get("z_tolerance", 0.5)
+
+    def inside(n):  # n: nose relative to the goal, station frame
+        d = -n[0]
+        ok = 0.0 <= d <= length and abs(n[1]) <= d * ty and x0 <= n[0] <= x1 and abs(n[1]) <= ytol
+        return ok and (not six or (abs(n[2]) <= d * tz and abs(n[2]) <= ztol))
+    return inside
+
+
 def capture_test(scenario_path):
     s = yaml.safe_load(open(scenario_path))
     six = s.get("mode", "planar") != "planar"
+    if "capture_volume" not in s["station"].get("docking", {}):
+        return paper_box_test(s)  # a wall-less scenario scored with the paper's box
     cv = s["station"]["docking"]["capture_volume"]
     goal = s["station"]["docking"].get("goal", [0.0, 0.0, 0.0])
     if cv["shape"] == "cylinder":
