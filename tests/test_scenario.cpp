@@ -129,11 +129,26 @@ TEST(ScenarioErrors, WrongTypes) {
              "current.velocity: expected a list of numbers (got 'fast')");
 }
 
+TEST(ScenarioWarnings, AnEpisodeOfMoreThan1e7PhysicsStepsIsWarnedNotRefused) {
+  const ScenarioDef s = test::scenario_from_yaml(
+      "long.yaml", replace(replace(scenario_yaml(), "physics_step: 0.01", "physics_step: 0.0001"), "max_steps: 150",
+                           "max_steps: 3000"));
+  ASSERT_EQ(s.warnings.size(), 1u);
+  EXPECT_NE(s.warnings[0].find("an episode can take up to 1.5e+07 physics steps"), std::string::npos) << s.warnings[0];
+  EXPECT_TRUE(test::scenario_from_yaml("short.yaml", scenario_yaml()).warnings.empty());
+}
+
 TEST(ScenarioErrors, OutOfRangeValues) {
   EXPECT_HAS(error_of(replace(scenario_yaml(), "control_step: 0.5", "control_step: -0.5")),
              "time.control_step: out of range (got -0.5, expected a value in (0, 3600])");
   EXPECT_HAS(error_of(replace(scenario_yaml(), "physics_step: 0.01", "physics_step: 0.03")),
-             "time.physics_step: must divide the control step (got physics_step 0.03 s, control_step 0.5 s)");
+             "time.physics_step: physics_step must divide the control step (got physics_step 0.03 s, control_step 0.5 s)");
+  // Each inside its range, absurd together: an hour-long control step at 0.1 ms is 3.6e7 substeps
+  // (it hung); refused at the key, with the cap named.
+  EXPECT_HAS(error_of(replace(replace(scenario_yaml(), "control_step: 0.5", "control_step: 3600"), "physics_step: 0.01",
+                              "physics_step: 0.0001")),
+             "time.physics_step: too many physics steps per control step (got 3600 s / 0.0001 s = 3.6e+07, expected at "
+             "most 100000)");
   EXPECT_HAS(error_of(scenario_yaml() + "water: {density: 10}\n"),
              "water.density: out of range (got 10, expected a value in [900, 1100])");
   EXPECT_HAS(error_of(scenario_yaml("", "  docking: {region: {half_angle_y: 2.0}}\n")),

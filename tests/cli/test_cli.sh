@@ -43,6 +43,8 @@ expect_error "duplicated thruster column" "dup_col.csv:1: header: thruster colum
 sed 's/name: lat_rear,/name: "lat,rear",/' "$veh" > "$tmp/comma_vehicle.yaml"
 expect_error "a thruster name with a comma" "comma_vehicle.yaml:34:12: thrusters[1].name: a thruster name may hold letters, digits and '_' only (got 'lat,rear')" \
   "$bin" simulate "$tmp/comma_vehicle.yaml" --actions "$demo" --out "$tmp/never.csv"
+expect_error "an hour-long control step at 0.1 ms" "--physics-step: too many physics steps per control step (got 3600 s / 0.0001 s = 3.6e+07, expected at most 100000)" \
+  "$bin" simulate "$veh" --actions "$demo" --control-step 3600 --physics-step 0.0001 --out "$tmp/never.csv"
 printf 'surge,lat_rear\n0.5\n' > "$tmp/cols.csv"
 expect_error "wrong column count" "cols.csv:2:1: wrong number of columns (got 1, expected 2 as in the header)" \
   "$bin" simulate "$veh" --actions "$tmp/cols.csv" --out "$tmp/never.csv"
@@ -65,7 +67,7 @@ sed 's/^mass: 74.0/mass: -74/' "$veh" > "$tmp/badveh.yaml"
 mass_line=$(grep -n '^mass:' "$veh" | cut -d: -f1)
 expect_error "bad vehicle value" "badveh.yaml:$mass_line:7: mass: out of range (got -74, expected a value in (0, inf])" \
   "$bin" simulate "$tmp/badveh.yaml" --actions "$demo" --out "$tmp/never.csv"
-expect_error "physics step does not divide control step" "not an integer multiple" \
+expect_error "physics step does not divide control step" "--physics-step: physics_step must divide the control step (got physics_step 0.03 s, control_step 0.5 s)" \
   "$bin" simulate "$veh" --actions "$demo" --out "$tmp/never.csv" --physics-step 0.03
 expect_error "bad mode" "--mode" \
   "$bin" simulate "$veh" --actions "$demo" --out "$tmp/never.csv" --mode 4dof

@@ -85,6 +85,10 @@ int run_simulate(const SimulateOptions& o) {
   if (!scenario || o.mode_given) sim.mode = o.mode == "planar" ? Mode::kPlanar : Mode::kSixDof;
   if (!scenario || o.control_step_given) sim.control_step = o.control_step;
   if (!scenario || o.physics_step_given) sim.physics_step = o.physics_step;
+  if (const std::string why = time_step_problem(sim.control_step, sim.physics_step); !why.empty())
+    throw std::invalid_argument(fmt::format("{}: {}", o.control_step_given && !o.physics_step_given ? "--control-step"
+                                                                                                   : "--physics-step",
+                                            why));
   CurrentDef current = scenario ? scenario->current : CurrentDef{};
   if (!o.current.empty()) {
     current.type = CurrentType::kConstant;

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <memory>
+#include <string>
 
 #include "docksim/current.h"
 #include "docksim/hydrodynamics.h"
@@ -22,6 +23,14 @@ struct SimDef {
                                  // (simulator.h; bit-identical, faster); false: always Bullet
 };
 SimDef default_sim_def();
+
+// The one check of the two time steps (scenario reader, compile_model, docksim simulate): both
+// finite and > 0, physics_step dividing control_step, and at most kMaxSubstepsPerControl
+// substeps per control step (an hour-long control step at 0.1 ms would be 3.6e7 substeps: a
+// hang, not a simulation). Returns the problem in words, or "" if none.
+inline constexpr long kMaxSubstepsPerControl = 100000;
+inline constexpr double kLongEpisodeSubsteps = 1e7;  // the scenario reader warns above this per episode
+std::string time_step_problem(double control_step, double physics_step);
 
 struct Model {
   VehicleDef vehicle;

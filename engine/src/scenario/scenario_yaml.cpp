@@ -387,14 +387,20 @@ ScenarioDef read_scenario(const YamlNode& root, const std::string& path) {
     t->check_keys({"control_step", "physics_step", "max_steps"});
     if (auto x = t->find("control_step")) s.sim.control_step = x->as_double(0, 3600, true);
     if (auto x = t->find("physics_step")) s.sim.physics_step = x->as_double(0, 1, true);
-    const double ratio = s.sim.control_step / s.sim.physics_step;
-    if (std::fabs(ratio - std::round(ratio)) > 1e-9 * ratio)
-      (*t)["physics_step"].fail(fmt::format("must divide the control step (got physics_step {:g} s, control_step {:g} s)",
-                                            s.sim.physics_step, s.sim.control_step));
+    if (const std::string why = time_step_problem(s.sim.control_step, s.sim.physics_step); !why.empty())
+      (t->find("physics_step") ? (*t)["physics_step"] : (*t)["control_step"]).fail(why);
     if (auto x = t->find("max_steps")) {
       s.task.max_steps = x->as_int();
       if (s.task.max_steps < 1) x->fail(fmt::format("out of range (got {}, expected >= 1)", s.task.max_steps));
     }
+    // The work of one episode, in physics steps: warned above kLongEpisodeSubsteps (about a
+    // minute of one core in contact, where a substep costs ~5 us), never refused.
+    const double substeps = std::round(s.sim.control_step / s.sim.physics_step) * s.task.max_steps;
+    if (substeps > kLongEpisodeSubsteps)
+      s.warnings.push_back(fmt::format("{}: time: an episode can take up to {:.3g} physics steps ({} control steps x {:g}; "
+                                       "warned above {:.0e}): minutes of CPU per episode", s.file, substeps,
+                                       s.task.max_steps, std::round(s.sim.control_step / s.sim.physics_step),
+                                       kLongEpisodeSubsteps));
   }
   if (auto w = root.find("water")) {
     w->check_keys({"density"});

@@ -9,18 +9,27 @@ namespace docksim {
 
 SimDef default_sim_def() { return SimDef{}; }
 
+std::string time_step_problem(double control_step, double physics_step) {
+  if (!(physics_step > 0.0) || !std::isfinite(physics_step))
+    return fmt::format("physics_step must be finite and > 0 (got {:g})", physics_step);
+  if (!(control_step > 0.0) || !std::isfinite(control_step))
+    return fmt::format("control_step must be finite and > 0 (got {:g})", control_step);
+  const double ratio = control_step / physics_step;
+  const double n = std::round(ratio);
+  if (n < 1.0 || std::fabs(ratio - n) > 1e-9 * ratio)
+    return fmt::format("physics_step must divide the control step (got physics_step {:g} s, control_step {:g} s)",
+                       physics_step, control_step);
+  if (n > static_cast<double>(kMaxSubstepsPerControl))
+    return fmt::format("too many physics steps per control step (got {:g} s / {:g} s = {:g}, expected at most {})",
+                       control_step, physics_step, n, kMaxSubstepsPerControl);
+  return "";
+}
+
 std::shared_ptr<const Model> compile_model(VehicleDef vehicle, CurrentDef current, SimDef sim, StationDef station,
                                            std::vector<TriangleMesh> static_meshes) {
   auto bad = [](const std::string& what) { throw std::invalid_argument(what); };
-  if (!(sim.physics_step > 0.0) || !std::isfinite(sim.physics_step))
-    bad(fmt::format("physics_step must be > 0 (got {:g})", sim.physics_step));
-  if (!(sim.control_step > 0.0) || !std::isfinite(sim.control_step))
-    bad(fmt::format("control_step must be > 0 (got {:g})", sim.control_step));
-  const double ratio = sim.control_step / sim.physics_step;
-  const double n = std::round(ratio);
-  if (n < 1.0 || std::fabs(ratio - n) > 1e-9 * ratio)
-    bad(fmt::format("control_step {:g} s is not an integer multiple of physics_step {:g} s",
-                    sim.control_step, sim.physics_step));
+  if (const std::string why = time_step_problem(sim.control_step, sim.physics_step); !why.empty()) bad(why);
+  const double n = std::round(sim.control_step / sim.physics_step);
   if (!(sim.water_density > 0.0)) bad(fmt::format("water density must be > 0 (got {:g})", sim.water_density));
   if (vehicle.thrusters.empty()) bad("the vehicle has no thrusters");
   if (!(vehicle.hull.length > 0.0 && vehicle.hull.diameter > 0.0)) bad("the vehicle has no hull dimensions");
