@@ -2,6 +2,7 @@
 # public headers in include/docksim.
 add_library(docksim
   src/io/error.cpp
+  src/io/input_limits.cpp
   src/io/yaml_reader.cpp
   src/io/csv_io.cpp
   src/io/output_dir.cpp

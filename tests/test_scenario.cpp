@@ -15,13 +15,18 @@ using test::scenario_yaml;
 
 namespace {
 
-std::string error_of(const std::string& yaml, const std::string& name = "bad.yaml") {
+// The message of the LoadError that loading the scenario file throws, or "no error".
+std::string error_of_file(const std::string& path) {
   try {
-    test::scenario_from_yaml(name, yaml);
+    load_scenario(path);
   } catch (const LoadError& e) {
     return e.what();
   }
   return "no error";
+}
+
+std::string error_of(const std::string& yaml, const std::string& name = "bad.yaml") {
+  return error_of_file(test::write_temp(name, yaml));
 }
 
 std::string replace(std::string s, const std::string& from, const std::string& to) {
@@ -103,6 +108,13 @@ TEST(ScenarioErrors, KeysTheCurrentsTypeIgnoresAreRefused) {
              "current.velocity: not used by a current of type none (remove it, or use type: constant)");
   EXPECT_HAS(error_of(scenario_yaml() + "current: {type: constant, velocity: [0.3, 0, 0], speed: {mean: 1}}\n"),
              "current.speed: not used by a current of type constant");
+}
+
+// A YAML file beyond 16 MiB is refused before it is read (a sparse file: instant to make).
+TEST(ScenarioErrors, AFileLargerThanTheLimitIsRefusedUnread) {
+  const std::string path = test::write_temp("huge.yaml", "name: t\n");
+  std::filesystem::resize_file(path, 17u << 20);
+  EXPECT_HAS(error_of_file(path), ": too large for a YAML file (got 17.0 MiB, expected at most 16 MiB, the limit)");
 }
 
 TEST(ScenarioErrors, AliasesThatExpandBeyondTheLimitAreRefused) {

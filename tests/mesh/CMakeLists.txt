@@ -22,6 +22,7 @@ add_executable(docksim_mesh_tests
   test_mesh.cpp
   ${DOCKSIM_ROOT}/engine/src/mesh/mesh_loader.cpp
   ${DOCKSIM_ROOT}/engine/src/io/error.cpp
+  ${DOCKSIM_ROOT}/engine/src/io/input_limits.cpp
 )
 target_include_directories(docksim_mesh_tests PRIVATE ${DOCKSIM_ROOT}/engine/include)
 target_compile_features(docksim_mesh_tests PRIVATE cxx_std_20)

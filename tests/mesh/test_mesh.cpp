@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+
 #include <cctype>
 #include <cmath>
 #include <filesystem>
@@ -240,6 +241,16 @@ TEST(MeshErrors, UnreadableFile) {
   fs::permissions(locked, fs::perms::none);
   EXPECT_EQ(error_of(def_for(locked)), "scenario.yaml:12:3: station.mesh: mesh file '" + locked +
                                            "' cannot be opened for reading");
+}
+
+// A file beyond the size limit is refused before assimp reads it (a sparse 300 MiB file: instant
+// to make; assimp would fail on it with its own message after reading it all).
+TEST(MeshErrors, AFileLargerThanTheLimitIsRefusedUnread) {
+  const TempDir dir;
+  const std::string big = dir.write("huge.stl", "solid x\n");
+  fs::resize_file(big, 300u << 20);
+  EXPECT_EQ(error_of(def_for(big)), "scenario.yaml:12:3: station.mesh: mesh file '" + big +
+                                        "': too large for a mesh file (got 300.0 MiB, expected at most 256 MiB, the limit)");
 }
 
 TEST(MeshErrors, UnsupportedAndCorruptFilesQuoteAssimp) {

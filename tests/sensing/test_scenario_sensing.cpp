@@ -255,6 +255,9 @@ TEST(ScenarioSensing, SensorErrors) {
   expect_error("noise.yaml", y, "range_noise_std: -0.1", 17, "sensors[0].range_noise_std: out of range (got -0.1");
   y = one("{type: altimeter, update_rate_hz: 0}");
   expect_error("rate.yaml", y, "update_rate_hz: 0", 16, "sensors[0].update_rate_hz: out of range (got 0");
+  y = one("{type: multibeam_fan, beams: 100000}");
+  expect_error("beams.yaml", y, "beams: 100000", 0,
+               "sensors[0].beams: out of range (got 100000, expected an integer in [1, 4096], the limit)");
   y = one("{type: altimeter, beam: 1}");
   expect_error("key.yaml", y, "beam:", 0, "sensors[0].beam: unknown key (did you mean 'beams'?)");
   y = one("{name: my sonar, type: altimeter}");

@@ -1,5 +1,7 @@
 #include "docksim/csv_io.h"
 
+#include "docksim/input_limits.h"
+
 #include <atomic>
 #include <cerrno>
 #include <charconv>
@@ -40,6 +42,7 @@ std::vector<std::pair<std::string, int>> split_cells(const std::string& line) {
 }  // namespace
 
 CsvTable read_numeric_csv(const std::string& path) {
+  check_file_size(path, kMaxCsvFileBytes, "CSV file");
   std::ifstream in(path);
   if (!in) throw LoadError({path, 0, 0}, "", "cannot open file (missing or unreadable)");
   CsvTable t;

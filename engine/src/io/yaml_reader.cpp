@@ -1,5 +1,7 @@
 #include "io/yaml_reader.h"
 
+#include "docksim/input_limits.h"
+
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -82,6 +84,7 @@ YamlNode::YamlNode(YAML::Node node, std::string file, std::string key_path)
     : node_(std::move(node)), file_(std::move(file)), key_path_(std::move(key_path)) {}
 
 YamlNode YamlNode::load_file(const std::string& path) {
+  check_file_size(path, kMaxYamlFileBytes, "YAML file");
   std::ifstream in(path);
   if (!in) throw LoadError({path, 0, 0}, "", "cannot open file (missing or unreadable)");
   std::stringstream ss;

@@ -14,6 +14,8 @@
 #include <sstream>
 #include <unordered_map>
 
+#include "docksim/input_limits.h"
+
 namespace docksim {
 namespace {
 
@@ -158,6 +160,8 @@ TriangleMesh load_mesh(const MeshDef& def) {
   // ---- import: one scene, node transforms baked into the vertices ----------------------------
   // Normals, texture coordinates, colours etc. are removed first so that JoinIdenticalVertices
   // welds by position alone (STL carries a normal per facet, which would keep every facet apart).
+  if (const std::string why = file_size_problem(def.path, kMaxMeshFileBytes, "mesh file"); !why.empty())
+    throw fail(file + ": " + why);
   Assimp::Importer importer;
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   importer.SetPropertyBool(AI_CONFIG_IMPORT_NO_SKELETON_MESHES, true);  // no fake bone meshes
@@ -181,6 +185,10 @@ TriangleMesh load_mesh(const MeshDef& def) {
   if (faces_in_file == 0) {
     throw fail(file + " contains no faces (got " + std::to_string(scene->mNumMeshes) +
                " mesh(es) with vertices only, expected triangles)");
+  }
+  if (faces_in_file > kMaxMeshTriangles) {
+    throw fail(file + " has too many faces (got " + std::to_string(faces_in_file) + ", expected at most " +
+               std::to_string(kMaxMeshTriangles) + ", the limit)");
   }
   scene = importer.ApplyPostProcessing(flags);
   if (scene == nullptr) {

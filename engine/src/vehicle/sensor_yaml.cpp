@@ -1,6 +1,7 @@
 // Reads range sensor definitions (format: assets/vehicles/README.md, "Sensors").
 #include "vehicle/sensor_yaml.h"
 #include "vehicle/column_name.h"
+#include "docksim/input_limits.h"
 
 #include <algorithm>
 #include <cmath>
@@ -62,7 +63,8 @@ SensorDef read_sensor(const YamlNode& n, bool uuv) {
   d.beams = altimeter ? 1 : d.beams;
   if (auto b = n.find("beams")) {
     d.beams = b->as_int();
-    if (d.beams < 1) b->fail(fmt::format("out of range (got {}, expected an integer >= 1)", d.beams));
+    if (d.beams < 1 || d.beams > kMaxSonarBeams)
+      b->fail(fmt::format("out of range (got {}, expected an integer in [1, {}], the limit)", d.beams, kMaxSonarBeams));
     if (altimeter && d.beams != 1)
       b->fail(fmt::format("an altimeter has exactly 1 beam (got {}, expected 1 or no `beams` key)", d.beams));
   }
