@@ -66,7 +66,7 @@ expect_error "scenario resolution 0" "bad_res.yaml:$line:15: map.resolution: out
   "$bin" map "$tmp/bad_res.yaml" --out "$tmp/never.bt"
 edit 's/^    beams: 32$/    beams: 0/' "$tmp/bad_beams.yaml"
 line=$(grep -n '^    beams: 0$' "$tmp/bad_beams.yaml" | cut -d: -f1)
-expect_error "sensor beams 0" "bad_beams.yaml:$line:12: sensors[0].beams: out of range (got 0, expected an integer >= 1)" \
+expect_error "sensor beams 0" "bad_beams.yaml:$line:12: sensors[0].beams: out of range (got 0, expected an integer in [1, 4096], the limit)" \
   "$bin" validate "$tmp/bad_beams.yaml"
 edit 's/^    fov_deg: 120$/    fov_deg: 400/' "$tmp/bad_fov.yaml"
 expect_error "sensor fov 400 deg" "sensors[0].fov_deg: field of view out of range (got 6.98132 rad = 400 deg, expected (0, 2 pi] rad = (0, 360] deg)" \

@@ -221,9 +221,9 @@ TEST(ScenarioSensing, GeometryErrors) {
 TEST(ScenarioSensing, SensorErrors) {
   auto one = [](const std::string& entry) { return sensing_yaml("sensors:\n  - " + entry + "\n"); };
   std::string y = one("{type: multibeam_fan, beams: 0}");
-  expect_error("beams0.yaml", y, "beams: 0}", 7, "sensors[0].beams: out of range (got 0, expected an integer >= 1)");
+  expect_error("beams0.yaml", y, "beams: 0}", 7, "sensors[0].beams: out of range (got 0, expected an integer in [1, 4096], the limit)");
   y = one("{type: forward_looking, beams: -3}");
-  expect_error("beamsneg.yaml", y, "beams: -3", 7, "sensors[0].beams: out of range (got -3, expected an integer >= 1)");
+  expect_error("beamsneg.yaml", y, "beams: -3", 7, "sensors[0].beams: out of range (got -3, expected an integer in [1, 4096], the limit)");
   y = one("{type: multibeam_fan, fov: 0}");
   expect_error("fov0.yaml", y, "fov: 0}", 5,
                "sensors[0].fov: field of view out of range (got 0 rad = 0 deg, expected (0, 2 pi] rad = (0, 360] deg)");
