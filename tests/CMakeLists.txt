@@ -14,6 +14,7 @@ add_executable(docksim_tests
   test_thrusters.cpp
   test_current.cpp
   test_simulator_analytic.cpp
+  test_energy.cpp
   test_reference_agreement.cpp
   test_determinism.cpp
   test_scenario.cpp
