@@ -20,6 +20,7 @@ add_executable(docksim_cli
   docksim/sweep_slurm.cpp
   docksim/subprocess.cpp
   docksim/mpi_support.cpp
+  docksim/interrupt.cpp
   docksim/option_checks.cpp
 )
 set_target_properties(docksim_cli PROPERTIES OUTPUT_NAME docksim)

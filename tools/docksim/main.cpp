@@ -9,6 +9,7 @@
 
 #include "commands.h"
 #include "docksim/error.h"
+#include "interrupt.h"
 #include "mpi/mpi_launch.h"
 #include "option_checks.h"
 
@@ -46,8 +47,13 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   }
   try {
-    for (auto& [sub, action] : actions)
-      if (sub->parsed()) return action();
+    for (auto& [sub, action] : actions) {
+      if (!sub->parsed()) continue;
+      // train and sweep stop cleanly on their own (a checkpoint, the cells); every other command
+      // removes its temporaries when stopped (interrupt.h)
+      if (sub != train && sub != sweep) docksim::cli::remove_temporaries_when_stopped();
+      return action();
+    }
   } catch (const docksim::LoadError& e) {
     if (docksim::mpi::launched_rank() == 0) std::fprintf(stderr, "error: %s\n", e.what());  // once under mpirun
     return 2;

@@ -1,6 +1,7 @@
 #include "docksim/csv_io.h"
 
 #include "docksim/input_limits.h"
+#include "docksim/temp_files.h"
 
 #include <atomic>
 #include <cerrno>
@@ -82,7 +83,9 @@ CsvTable read_numeric_csv(const std::string& path) {
 
 std::string unique_temp_name(const std::string& path) {
   static std::atomic<unsigned long> counter{0};
-  return fmt::format("{}.tmp.{}.{}", path, static_cast<long>(::getpid()), counter.fetch_add(1));
+  std::string name = fmt::format("{}.tmp.{}.{}", path, static_cast<long>(::getpid()), counter.fetch_add(1));
+  register_temp(name);  // removed if the command is stopped (temp_files.h)
+  return name;
 }
 
 void sync_file(const std::string& path) {
@@ -109,6 +112,7 @@ AtomicFile::~AtomicFile() {
     std::error_code ec;
     std::filesystem::remove(tmp_, ec);
   }
+  forget_temp(tmp_);
 }
 
 void AtomicFile::commit() {
@@ -128,7 +132,10 @@ void AtomicFile::commit() {
     std::filesystem::remove(tmp_, ec);
     throw;
   }
-  std::filesystem::rename(tmp_, path_, ec);
+  {
+    std::lock_guard<std::mutex> g(temp_files_lock());  // not torn by a stop (temp_files.h)
+    std::filesystem::rename(tmp_, path_, ec);
+  }
   if (ec) {
     std::error_code ignored;
     std::filesystem::remove(tmp_, ignored);

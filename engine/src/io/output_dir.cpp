@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "docksim/csv_io.h"
+#include "docksim/temp_files.h"
 
 namespace docksim {
 
@@ -89,12 +90,14 @@ StagedDir::~StagedDir() {
     std::error_code ec;
     fs::remove_all(path_, ec);
   }
+  forget_temp(path_);
 }
 
 void StagedDir::commit() {
+  const std::string old = unique_temp_name(path_ + ".old");  // (registers it: before taking the lock)
+  std::unique_lock<std::mutex> g(temp_files_lock());  // both renames, or neither, before a stop (temp_files.h)
   std::error_code ec;
   const bool existed = fs::exists(dir_, ec);
-  const std::string old = unique_temp_name(path_ + ".old");
   if (existed) {
     fs::rename(dir_, old, ec);
     if (ec) throw std::runtime_error(fmt::format("cannot move {} aside to {}: {}", dir_, old, ec.message()));
@@ -106,8 +109,10 @@ void StagedDir::commit() {
     throw std::runtime_error(fmt::format("cannot rename {} to {}: {}", path_, dir_, ec.message()));
   }
   committed_ = true;
+  g.unlock();
   if (!existed) return;
   fs::remove_all(old, ec);
+  forget_temp(old);
   if (ec) throw std::runtime_error(fmt::format("replaced {}, but cannot remove the old one left in {}: {}", dir_, old,
                                                ec.message()));
 }

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "docksim/render.h"
+#include "docksim/temp_files.h"
 
 namespace docksim {
 
@@ -31,6 +32,11 @@ void write_png(const Image& image, const std::string& path) {
   // disk before the rename.
   static std::atomic<unsigned long> counter{0};
   const std::string tmp = path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter.fetch_add(1));
+  register_temp(tmp);  // removed if the command is stopped (temp_files.h)
+  struct Forget {
+    const std::string& name;
+    ~Forget() { forget_temp(name); }
+  } forget{tmp};
   if (!png_image_write_to_file(&png, tmp.c_str(), 0, image.rgba.data(), 0, nullptr)) {
     std::remove(tmp.c_str());
     throw std::runtime_error("write_png: " + path + ": " + png.message);
@@ -43,7 +49,12 @@ void write_png(const Image& image, const std::string& path) {
     throw std::runtime_error("write_png: " + path + ": cannot flush it to the disk: " + reason);
   }
   ::close(fd);
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+  int renamed;
+  {
+    std::lock_guard<std::mutex> g(temp_files_lock());
+    renamed = std::rename(tmp.c_str(), path.c_str());
+  }
+  if (renamed != 0) {
     const std::string reason = std::strerror(errno);
     std::remove(tmp.c_str());
     throw std::runtime_error("write_png: " + path + ": cannot rename the temporary file over it: " + reason);
