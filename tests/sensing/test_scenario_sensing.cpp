@@ -256,7 +256,7 @@ TEST(ScenarioSensing, SensorErrors) {
   y = one("{type: altimeter, update_rate_hz: 0}");
   expect_error("rate.yaml", y, "update_rate_hz: 0", 16, "sensors[0].update_rate_hz: out of range (got 0");
   y = one("{type: multibeam_fan, beams: 100000}");
-  expect_error("beams.yaml", y, "beams: 100000", 0,
+  expect_error("beams.yaml", y, "beams: 100000", 7,
                "sensors[0].beams: out of range (got 100000, expected an integer in [1, 4096], the limit)");
   y = one("{type: altimeter, beam: 1}");
   expect_error("key.yaml", y, "beam:", 0, "sensors[0].beam: unknown key (did you mean 'beams'?)");
