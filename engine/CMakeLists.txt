@@ -25,6 +25,7 @@ add_library(docksim
   src/mesh/mesh_loader.cpp
   src/station/station.cpp
   src/station/station_geometry.cpp
+  src/station/segment_triangle.cpp
   src/scenario/scenario_yaml.cpp
   src/scenario/scenario_checks.cpp
   src/scenario/capture_checks.cpp
@@ -35,6 +36,7 @@ add_library(docksim
   src/vehicle/sensor_yaml.cpp
   src/task/reward.cpp
   src/task/spawn.cpp
+  src/task/hull_placement.cpp
   src/task/env.cpp
   src/task/contact_quality.cpp
   src/task/success_tracker.cpp

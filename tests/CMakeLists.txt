@@ -15,6 +15,7 @@ add_executable(docksim_tests
   test_current.cpp
   test_simulator_analytic.cpp
   test_energy.cpp
+  test_hull_placement.cpp
   test_reference_agreement.cpp
   test_determinism.cpp
   test_scenario.cpp

@@ -7,6 +7,7 @@
 #include "commands.h"
 #include "docksim/csv_io.h"
 #include "docksim/env.h"
+#include "docksim/hull_placement.h"
 #include "docksim/kinematics.h"
 #include "docksim/scenario.h"
 #include "docksim/error.h"
@@ -106,6 +107,14 @@ int run_simulate(const SimulateOptions& o) {
     const Spawn sp = draw_spawn(scenario->task.spawn, scenario->station.docking.goal_S, sim.mode, rng);
     const StationFrame f = station_frame(scenario->station);
     eta0 << f.to_world(sp.p_S), euler_from_quat(Quat(f.R_WS * quat_from_euler(0, 0, sp.yaw_S).toRotationMatrix()));
+  }
+  if (scenario) {  // a hull started inside the station's walls would be pushed through them (hull_placement.h)
+    const bool planar = sim.mode == Mode::kPlanar;
+    const Quat q = quat_from_euler(planar ? 0.0 : eta0(3), planar ? 0.0 : eta0(4), eta0(5));
+    if (HullPlacement(*scenario).overlaps_station(eta0.head<3>(), q))
+      throw std::invalid_argument(fmt::format(
+          "--start: the pose ({:g}, {:g}, {:g}) m, ({:g}, {:g}, {:g}) rad puts the vehicle's hull into the station's walls "
+          "(expected a pose in free water)", eta0(0), eta0(1), eta0(2), eta0(3), eta0(4), eta0(5)));
   }
   State s = simulator.initial_state(eta0, nu0, o.seed);
 

@@ -75,6 +75,7 @@ struct SonarScan {
 
 class EnvSensors;      // engine/src/task/env_sensors.h
 class SuccessTracker;  // engine/src/task/success_tracker.h
+class HullPlacement;   // docksim/hull_placement.h
 
 struct StepResult {
   std::vector<float> obs;
@@ -98,7 +99,9 @@ class DockingEnv {
   // New episode. With a seed the environment's RNG is re-seeded (Gymnasium semantics); without
   // one it continues, so episode k of a run is fixed by the first seed.
   StepResult reset(std::optional<std::uint64_t> seed = std::nullopt);
-  // reset() with a given start (body origin in S, yaw in S): for tests and replays.
+  // reset() with a given start (body origin in S, yaw in S): for tests and replays; a start
+  // that puts the hull into the station's walls throws std::invalid_argument (hull_placement.h;
+  // reset()'s spawns are kept clear of the station by the scenario reader).
   StepResult reset_to(const Vec3& p_S, double yaw_S, std::uint64_t current_seed = 0);
   StepResult step(std::span<const double> action);
 
@@ -120,6 +123,7 @@ class DockingEnv {
  private:
   StepResult observe(double reward, bool terminated, bool truncated);
   StepResult start(const Vec3& p_S, double yaw_S, std::uint64_t current_seed);
+  bool hull_overlaps_station(const Vec3& p_S, double yaw_S) const;  // body origin and yaw in S
 
   std::shared_ptr<const ScenarioDef> scenario_;
   std::shared_ptr<const Model> model_;
@@ -135,6 +139,7 @@ class DockingEnv {
   std::unique_ptr<SuccessTracker> success_;
   std::unique_ptr<ContactClassifier> classifier_;
   std::unique_ptr<EnvSensors> sensors_;  // null without sensors
+  std::unique_ptr<HullPlacement> placement_;  // reset_to's starts that cut into the station are refused
 };
 
 // Draws a start (body origin in S, yaw in S) from the task's spawn distribution.

@@ -35,6 +35,10 @@ class StationGeometry {
   // x range and, for a cylinder, the distance of the clipped polygon from the axis is compared
   // with the radius; for a box, clipped to all six faces.
   std::optional<std::size_t> capture_overlap(const CaptureVolumeDef& c, double eps) const;
+  // True if a capsule (the segment a-b, radius r) cuts a triangle of the mesh (comes closer than
+  // r to it) or lies inside the material of a closed mesh: a hull placed there would start inside
+  // the station.
+  bool capsule_overlaps(const Vec3& a_S, const Vec3& b_S, double r) const;
 
  private:
   bool hits_at_x(const Vec3& o_S, const Vec3& d_S) const;  // an axis-aligned ray with d_S.x() == 0

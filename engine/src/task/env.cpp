@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "docksim/hull_placement.h"
 #include "docksim/kinematics.h"
 #include "task/env_sensors.h"
 #include "task/success_tracker.h"
@@ -99,6 +100,7 @@ DockingEnv::DockingEnv(std::shared_ptr<const ScenarioDef> scenario)
   success_ = std::make_unique<SuccessTracker>();
   classifier_ = std::make_unique<ContactClassifier>(*scenario_);
   rng_.seed(derive_seed(scenario_->seed, /*stream: spawns*/ 2));
+  placement_ = std::make_unique<HullPlacement>(*scenario_);
 }
 
 DockingEnv::~DockingEnv() = default;
@@ -124,11 +126,22 @@ Vec3 DockingEnv::nose_rel_S() const {
 
 StepResult DockingEnv::reset(std::optional<std::uint64_t> seed) {
   if (seed) rng_.seed(derive_seed(*seed, /*stream: spawns*/ 2));
+  // (The scenario reader keeps every spawn region at least half a hull length plus its radius
+  // from the station's bounds, so a drawn start never cuts into the station.)
   const Spawn sp = draw_spawn(scenario_->task.spawn, scenario_->station.docking.goal_S, model_->sim.mode, rng_);
   return start(sp.p_S, sp.yaw_S, rng_());
 }
 
+bool DockingEnv::hull_overlaps_station(const Vec3& p_S, double yaw_S) const {
+  const Quat q_WB(frame_.R_WS * quat_from_euler(0, 0, yaw_S).toRotationMatrix());
+  return placement_->overlaps_station(frame_.to_world(p_S), q_WB);
+}
+
 StepResult DockingEnv::reset_to(const Vec3& p_S, double yaw_S, std::uint64_t current_seed) {
+  if (hull_overlaps_station(p_S, yaw_S))
+    throw std::invalid_argument(fmt::format("the start ({:g}, {:g}, {:g}) m, yaw {:g} rad in the station frame puts the "
+                                            "vehicle's hull into the station's walls (expected a pose in free water)",
+                                            p_S.x(), p_S.y(), p_S.z(), yaw_S));
   return start(p_S, yaw_S, current_seed);
 }
 
