@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "docksim/temp_files.h"  // unique_temp_name, rename_temp (AtomicFile's temporaries)
+
 namespace docksim {
 
 struct CsvTable {
@@ -41,8 +43,6 @@ class AtomicFile {
   bool committed_ = false;
 };
 
-// "<path>.tmp.<pid>.<n>": a temporary name no other process or writer of this process uses.
-std::string unique_temp_name(const std::string& path);
 // fsync of a closed file's data (throws std::runtime_error with the system's reason).
 void sync_file(const std::string& path);
 

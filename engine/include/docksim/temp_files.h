@@ -9,10 +9,14 @@
 // takes it too, so a stop never falls between the two renames of StagedDir::commit.
 #pragma once
 
+#include <unistd.h>
+
+#include <atomic>
 #include <filesystem>
 #include <mutex>
 #include <set>
 #include <string>
+#include <system_error>
 
 namespace docksim {
 
@@ -38,6 +42,24 @@ inline void forget_temp_locked(const std::string& name) { detail::temp_files().e
 inline void forget_temp(const std::string& name) {
   std::lock_guard<std::mutex> g(temp_files_lock());
   forget_temp_locked(name);
+}
+
+// "<path>.tmp.<pid>.<n>": a temporary name no other process or writer of this process uses,
+// registered (removed if the command is stopped).
+inline std::string unique_temp_name(const std::string& path) {
+  static std::atomic<unsigned long> counter{0};
+  std::string name = path + ".tmp." + std::to_string(static_cast<long>(::getpid())) + "." +
+                     std::to_string(counter.fetch_add(1));
+  register_temp(name);
+  return name;
+}
+
+// Renames the temporary tmp into place at path under the registry's lock (a stop never tears
+// it) and forgets it once renamed; ec as std::filesystem::rename sets it.
+inline void rename_temp(const std::string& tmp, const std::string& path, std::error_code& ec) {
+  std::lock_guard<std::mutex> g(temp_files_lock());
+  std::filesystem::rename(tmp, path, ec);
+  if (!ec) forget_temp_locked(tmp);
 }
 
 // Removes every registered temporary that still exists (files and directory trees); returns how

@@ -1,9 +1,7 @@
 #include "docksim/csv_io.h"
 
 #include "docksim/input_limits.h"
-#include "docksim/temp_files.h"
 
-#include <atomic>
 #include <cerrno>
 #include <charconv>
 #include <cstring>
@@ -81,13 +79,6 @@ CsvTable read_numeric_csv(const std::string& path) {
   return t;
 }
 
-std::string unique_temp_name(const std::string& path) {
-  static std::atomic<unsigned long> counter{0};
-  std::string name = fmt::format("{}.tmp.{}.{}", path, static_cast<long>(::getpid()), counter.fetch_add(1));
-  register_temp(name);  // removed if the command is stopped (temp_files.h)
-  return name;
-}
-
 void sync_file(const std::string& path) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) throw std::runtime_error(fmt::format("cannot open {} to flush it: {}", path, std::strerror(errno)));
@@ -132,10 +123,7 @@ void AtomicFile::commit() {
     std::filesystem::remove(tmp_, ec);
     throw;
   }
-  {
-    std::lock_guard<std::mutex> g(temp_files_lock());  // not torn by a stop (temp_files.h)
-    std::filesystem::rename(tmp_, path_, ec);
-  }
+  rename_temp(tmp_, path_, ec);
   if (ec) {
     std::error_code ignored;
     std::filesystem::remove(tmp_, ignored);

@@ -8,7 +8,6 @@
 
 #include <fmt/format.h>
 
-#include "docksim/csv_io.h"
 #include "docksim/temp_files.h"
 
 namespace docksim {

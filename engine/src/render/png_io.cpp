@@ -4,7 +4,6 @@
 #include <fcntl.h>
 #include <unistd.h>
 
-#include <atomic>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -27,13 +26,10 @@ void write_png(const Image& image, const std::string& path) {
   png.width = png_uint_32(image.width);
   png.height = png_uint_32(image.height);
   png.format = PNG_FORMAT_RGBA;
-  // A temporary unique to this process and call (two writers of one path never share it; the
-  // renderer sits below libdocksim, so not docksim/csv_io.h's unique_temp_name), flushed to the
-  // disk before the rename.
-  static std::atomic<unsigned long> counter{0};
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter.fetch_add(1));
-  register_temp(tmp);  // removed if the command is stopped (temp_files.h)
-  struct Forget {
+  // A temporary unique to this process and call (temp_files.h: two writers of one path never
+  // share it, a stopped command removes it), flushed to the disk before the rename.
+  const std::string tmp = unique_temp_name(path);
+  struct Forget {  // on every way out (a successful rename has forgotten it already)
     const std::string& name;
     ~Forget() { forget_temp(name); }
   } forget{tmp};
@@ -49,13 +45,10 @@ void write_png(const Image& image, const std::string& path) {
     throw std::runtime_error("write_png: " + path + ": cannot flush it to the disk: " + reason);
   }
   ::close(fd);
-  int renamed;
-  {
-    std::lock_guard<std::mutex> g(temp_files_lock());
-    renamed = std::rename(tmp.c_str(), path.c_str());
-  }
-  if (renamed != 0) {
-    const std::string reason = std::strerror(errno);
+  std::error_code ec;
+  rename_temp(tmp, path, ec);
+  if (ec) {
+    const std::string reason = ec.message();
     std::remove(tmp.c_str());
     throw std::runtime_error("write_png: " + path + ": cannot rename the temporary file over it: " + reason);
   }

@@ -395,12 +395,11 @@ ScenarioDef read_scenario(const YamlNode& root, const std::string& path) {
     }
     // The work of one episode, in physics steps: warned above kLongEpisodeSubsteps (about a
     // minute of one core in contact, where a substep costs ~5 us), never refused.
-    const double substeps = std::round(s.sim.control_step / s.sim.physics_step) * s.task.max_steps;
-    if (substeps > kLongEpisodeSubsteps)
+    const double per_step = std::round(s.sim.control_step / s.sim.physics_step);
+    if (per_step * s.task.max_steps > kLongEpisodeSubsteps)
       s.warnings.push_back(fmt::format("{}: time: an episode can take up to {:.3g} physics steps ({} control steps x {:g}; "
-                                       "warned above {:.0e}): minutes of CPU per episode", s.file, substeps,
-                                       s.task.max_steps, std::round(s.sim.control_step / s.sim.physics_step),
-                                       kLongEpisodeSubsteps));
+                                       "warned above {:.0e}): minutes of CPU per episode", s.file,
+                                       per_step * s.task.max_steps, s.task.max_steps, per_step, kLongEpisodeSubsteps));
   }
   if (auto w = root.find("water")) {
     w->check_keys({"density"});

@@ -63,7 +63,6 @@ double segment_triangle_distance(const Vec3& a, const Vec3& b, const std::array<
   const double da = n.dot(a - t[0]), db = n.dot(b - t[0]);
   if (n.squaredNorm() > 0 && ((da <= 0 && db >= 0) || (da >= 0 && db <= 0)) && da != db) {
     const Vec3 x = a + (da / (da - db)) * (b - a);
-    if (point_triangle_distance(x, t) <= 0.0) return 0.0;
     const Vec3 c0 = (t[1] - t[0]).cross(x - t[0]), c1 = (t[2] - t[1]).cross(x - t[1]),
                c2 = (t[0] - t[2]).cross(x - t[2]);
     if (c0.dot(n) >= 0 && c1.dot(n) >= 0 && c2.dot(n) >= 0) return 0.0;

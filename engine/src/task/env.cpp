@@ -100,7 +100,6 @@ DockingEnv::DockingEnv(std::shared_ptr<const ScenarioDef> scenario)
   success_ = std::make_unique<SuccessTracker>();
   classifier_ = std::make_unique<ContactClassifier>(*scenario_);
   rng_.seed(derive_seed(scenario_->seed, /*stream: spawns*/ 2));
-  placement_ = std::make_unique<HullPlacement>(*scenario_);
 }
 
 DockingEnv::~DockingEnv() = default;
@@ -132,13 +131,11 @@ StepResult DockingEnv::reset(std::optional<std::uint64_t> seed) {
   return start(sp.p_S, sp.yaw_S, rng_());
 }
 
-bool DockingEnv::hull_overlaps_station(const Vec3& p_S, double yaw_S) const {
-  const Quat q_WB(frame_.R_WS * quat_from_euler(0, 0, yaw_S).toRotationMatrix());
-  return placement_->overlaps_station(frame_.to_world(p_S), q_WB);
-}
-
 StepResult DockingEnv::reset_to(const Vec3& p_S, double yaw_S, std::uint64_t current_seed) {
-  if (hull_overlaps_station(p_S, yaw_S))
+  // Built on the first given start (its own copy of the station's triangles): reset() never needs it.
+  if (!placement_) placement_ = std::make_unique<HullPlacement>(*scenario_);
+  const Quat q_WB(frame_.R_WS * quat_from_euler(0, 0, yaw_S).toRotationMatrix());
+  if (placement_->overlaps_station(frame_.to_world(p_S), q_WB))
     throw std::invalid_argument(fmt::format("the start ({:g}, {:g}, {:g}) m, yaw {:g} rad in the station frame puts the "
                                             "vehicle's hull into the station's walls (expected a pose in free water)",
                                             p_S.x(), p_S.y(), p_S.z(), yaw_S));

@@ -14,7 +14,6 @@
 #include <stdexcept>
 #include <vector>
 
-#include "docksim/csv_io.h"
 #include "docksim/temp_files.h"
 #include "palette.h"
 
@@ -100,10 +99,7 @@ class GifWriter final : public VideoWriter {
     gif_ = nullptr;
     if (rc != GIF_OK) throw std::runtime_error("video: cannot finish " + tmp_ + ": " + GifErrorString(err));
     std::error_code ec;
-    {
-      std::lock_guard<std::mutex> g(temp_files_lock());  // not torn by a stop (temp_files.h)
-      std::filesystem::rename(tmp_, path_, ec);
-    }
+    rename_temp(tmp_, path_, ec);
     if (ec) throw std::runtime_error("video: cannot rename " + tmp_ + " to " + path_ + ": " + ec.message());
     finished_ = true;
   }

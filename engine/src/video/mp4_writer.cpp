@@ -10,7 +10,6 @@ extern "C" {
 #include <filesystem>
 #include <stdexcept>
 
-#include "docksim/csv_io.h"
 #include "docksim/temp_files.h"
 #include "mp4_writer.h"
 
@@ -119,10 +118,7 @@ class Mp4Writer final : public VideoWriter {
     avio_closep(&fmt_->pb);
     release();
     std::error_code ec;
-    {
-      std::lock_guard<std::mutex> g(temp_files_lock());  // not torn by a stop (temp_files.h)
-      std::filesystem::rename(tmp_, path_, ec);
-    }
+    rename_temp(tmp_, path_, ec);
     if (ec) throw std::runtime_error("video: cannot rename " + tmp_ + " to " + path_ + ": " + ec.message());
     finished_ = true;
   }
