@@ -4,6 +4,12 @@ project(docksim VERSION 0.1.0 LANGUAGES CXX)
 option(DOCKSIM_NATIVE "Compile with -march=native (fastest; results may differ in the last bits across CPUs)" ON)
 option(DOCKSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(DOCKSIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
+# libFuzzer harnesses for the readers (tests/fuzz): clang only, with the `fuzz` preset's flags.
+option(DOCKSIM_FUZZ "Build the libFuzzer harnesses (tests/fuzz; needs clang and -fsanitize=fuzzer-no-link)" OFF)
+if(DOCKSIM_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "DOCKSIM_FUZZ needs clang (Debian: clang-14 and libclang-rt-14-dev; cmake --preset fuzz), "
+                      "not ${CMAKE_CXX_COMPILER_ID}")
+endif()
 # The Python package (python/): on by default when pybind11 (Debian's pybind11-dev) is found.
 # Debian's /usr/bin/python3, not whatever python3 comes first on PATH, unless one is given.
 if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
@@ -54,8 +60,8 @@ option(DOCKSIM_MPI "Build with MPI: data-parallel PPO, docksim sweep --executor 
 add_library(docksim_flags INTERFACE)
 target_compile_features(docksim_flags INTERFACE cxx_std_20)
 # GCC 12 reports false -Wmaybe-uninitialized / -Wrestrict inside Eigen AVX-512 and libstdc++.
-target_compile_options(docksim_flags INTERFACE -Wall -Wextra -Wpedantic -Wno-maybe-uninitialized -Wno-restrict
-  $<$<CONFIG:Release>:-O3>)
+target_compile_options(docksim_flags INTERFACE -Wall -Wextra -Wpedantic
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized -Wno-restrict> $<$<CONFIG:Release>:-O3>)
 if(DOCKSIM_NATIVE)
   target_compile_options(docksim_flags INTERFACE $<$<CONFIG:Release,RelWithDebInfo>:-march=native>)
 endif()
@@ -85,4 +91,8 @@ if(DOCKSIM_BUILD_TESTS)
 endif()
 if(DOCKSIM_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(DOCKSIM_FUZZ)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
 endif()

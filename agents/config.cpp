@@ -11,6 +11,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "docksim/error.h"
+#include "docksim/yaml_node.h"
 
 namespace docksim::agents {
 
@@ -77,7 +78,14 @@ void flatten(const YAML::Node& n, const std::string& prefix, const ConfigFields&
       flatten(kv.second, key, fields, path, ignore);
     } else if (kv.second.IsSequence()) {
       std::string text = "[";
-      for (std::size_t i = 0; i < kv.second.size(); ++i) text += (i ? "," : "") + kv.second[i].as<std::string>();
+      for (std::size_t i = 0; i < kv.second.size(); ++i) {
+        if (!kv.second[i].IsScalar()) {
+          const YAML::Mark em = kv.second[i].Mark();
+          bad(fmt::format("{}:{}:{}", path, em.line + 1, em.column + 1), fmt::format("{}[{}]", key, i),
+              "expected a list of values (got a list or map inside the list)");
+        }
+        text += (i ? "," : "") + kv.second[i].Scalar();
+      }
       set_config(fields, key, text + "]", where);
     } else {
       set_config(fields, key, kv.second.IsNull() ? "" : kv.second.as<std::string>(), where);
@@ -159,17 +167,10 @@ void apply_assignment(const ConfigFields& fields, const std::string& a) {
 }
 
 void apply_yaml_file(const ConfigFields& fields, const std::string& path, const std::vector<std::string>& ignore) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    bad(path, "", "cannot open config file");
-  } catch (const YAML::ParserException& e) {
-    throw LoadError({path, e.mark.line + 1, e.mark.column + 1}, "", e.msg);
-  }
-  if (root.IsNull()) return;
-  if (!root.IsMap()) bad(path, "", "a config file is a map of keys");
-  flatten(root, "", fields, path, ignore);
+  // The engine's YAML reader: the size limit, syntax errors, keys that are not names or are given
+  // twice, and alias expansion are refused with file:line:col like every other docksim file.
+  const YamlNode doc = YamlNode::load_file(path);
+  flatten(doc.yaml(), "", fields, path, ignore);
 }
 
 std::string yaml_top_level(const std::string& path, const std::string& key) {

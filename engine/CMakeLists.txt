@@ -5,6 +5,7 @@ add_library(docksim
   src/io/input_limits.cpp
   src/io/yaml_reader.cpp
   src/io/csv_io.cpp
+  src/io/actions_csv.cpp
   src/io/output_dir.cpp
   src/io/trajectory_io.cpp
   src/vehicle/vehicle.cpp
@@ -23,6 +24,7 @@ add_library(docksim
   src/physics/free_motion.cpp
   src/physics/capsule_triangle.cpp
   src/mesh/mesh_loader.cpp
+  src/mesh/ply_header.cpp
   src/station/station.cpp
   src/station/station_geometry.cpp
   src/station/segment_triangle.cpp

@@ -103,6 +103,13 @@ TEST(ScenarioErrors, AKeyGivenTwiceIsRefusedAtItsSecondPlace) {
   EXPECT_HAS(e, "current.type: given twice in this map");
 }
 
+// A list, a map or nothing as a key escaped every reader as yaml-cpp's own exception (found by
+// tests/fuzz/fuzz_sweep; regression inputs in tests/fuzz/regression/).
+TEST(ScenarioErrors, AKeyThatIsNotANameIsRefused) {
+  EXPECT_HAS(error_of(scenario_yaml() + "? [a, b]\n: 1\n"), "a key must be a name (got a list as key)");
+  EXPECT_HAS(error_of(scenario_yaml() + "outputs: {? {x: 1} : 2}\n"), "outputs: a key must be a name (got a map as key)");
+}
+
 TEST(ScenarioErrors, KeysTheCurrentsTypeIgnoresAreRefused) {
   EXPECT_HAS(error_of(scenario_yaml() + "current: {type: none, velocity: [0.3, 0, 0]}\n"),
              "current.velocity: not used by a current of type none (remove it, or use type: constant)");

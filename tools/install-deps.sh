@@ -29,6 +29,7 @@ packages=(
   openmpi-bin libopenmpi-dev           # MPI: docksim sweep --executor mpi, data-parallel PPO (README, "Sweeps")
   slurm-wlm munge                      # Slurm: --executor slurm, and the one-node test cluster (tests/sweep)
   python3-scipy                        # tests/sweep/check_rliable.py: rliable's metrics recomputed with scipy
+  clang-14 libclang-rt-14-dev          # the fuzz preset: libFuzzer (libclang_rt.fuzzer), ASan and UBSan for clang (tests/fuzz)
 )
 
 missing=()

@@ -117,7 +117,7 @@ SweepSpec load_sweep(const std::string& path, const std::string& shipped) {
   }
   if (auto c = root.find("configs")) {
     c->expect_map();
-    const YAML::Node raw = YAML::LoadFile(path)["configs"];  // for the keys' order and names
+    const YAML::Node& raw = c->yaml();  // for the keys' order and names
     for (auto it = raw.begin(); it != raw.end(); ++it) {
       const std::string cname = it->first.as<std::string>();
       const YamlNode set = (*c)[cname];

@@ -21,10 +21,11 @@ find_package(assimp REQUIRED)
 add_executable(docksim_mesh_tests
   test_mesh.cpp
   ${DOCKSIM_ROOT}/engine/src/mesh/mesh_loader.cpp
+  ${DOCKSIM_ROOT}/engine/src/mesh/ply_header.cpp
   ${DOCKSIM_ROOT}/engine/src/io/error.cpp
   ${DOCKSIM_ROOT}/engine/src/io/input_limits.cpp
 )
-target_include_directories(docksim_mesh_tests PRIVATE ${DOCKSIM_ROOT}/engine/include)
+target_include_directories(docksim_mesh_tests PRIVATE ${DOCKSIM_ROOT}/engine/include ${DOCKSIM_ROOT}/engine/src/mesh)
 target_compile_features(docksim_mesh_tests PRIVATE cxx_std_20)
 target_compile_definitions(docksim_mesh_tests PRIVATE DOCKSIM_SOURCE_DIR="${DOCKSIM_ROOT}")
 target_link_libraries(docksim_mesh_tests PRIVATE

@@ -269,6 +269,50 @@ TEST(MeshErrors, UnsupportedAndCorruptFilesQuoteAssimp) {
   EXPECT_NE(error_of(def_for(obj)).find("': OBJ: vertex index out of range"), std::string::npos);
 }
 
+// assimp 5.2's PLY reader never returns on an element line without a count (found by
+// tests/fuzz/fuzz_mesh; the input is tests/fuzz/regression/mesh/): docksim reads the header first.
+TEST(MeshErrors, MalformedPlyHeadersAreRefusedBeforeAssimp) {
+  const TempDir dir;
+  const std::string vertices = "property float x\nproperty float y\nproperty float z\n";
+  const std::string hang = dir.write("hang.ply", "ply\nformat ascii 1.0\nelement vertex 3\n" + vertices +
+                                                     "element face (see below)\nv 1 2 3\n");
+  EXPECT_EQ(error_of(def_for(hang)),
+            "scenario.yaml:12:3: station.mesh: mesh file '" + hang +
+                "': PLY header line 7: bad element line (got 'element face (see below)', expected 'element NAME "
+                "COUNT', COUNT an integer >= 0)");
+  const std::string no_end = dir.write("no_end.ply", "ply\nformat ascii 1.0\nelement vertex 3\n" + vertices);
+  EXPECT_NE(error_of(def_for(no_end)).find("': PLY header: no 'end_header' line in the first 89 bytes"),
+            std::string::npos) << error_of(def_for(no_end));
+  const std::string format = dir.write("format.ply", "ply\nformat ascii 2.0\nend_header\n");
+  EXPECT_NE(error_of(def_for(format)).find("PLY header line 2: bad format line (got 'format ascii 2.0'"),
+            std::string::npos);
+  const std::string prop = dir.write("prop.ply", "ply\nformat ascii 1.0\nproperty float x\nend_header\n");
+  EXPECT_NE(error_of(def_for(prop)).find("PLY header line 3: property before any element"), std::string::npos);
+  const std::string type = dir.write("type.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty real x\nend_header\n");
+  EXPECT_NE(error_of(def_for(type)).find("PLY header line 4: bad property line (got 'property real x'"),
+            std::string::npos);
+  // PLY content under another extension goes to assimp's PLY reader too, so it is checked too.
+  const std::string disguised = dir.write("disguised.mesh", "ply\r\nformat ascii 1.0\r\nelement vertex x\r\n");
+  EXPECT_NE(error_of(def_for(disguised)).find("PLY header line 3: bad element line"), std::string::npos);
+  // A well-formed header with CRLF line ends, comments and a list property still loads.
+  const std::string crlf = dir.write(
+      "crlf.ply", "ply\r\nformat ascii 1.0\r\ncomment made by hand\r\nelement vertex 3\r\nproperty float x\r\n"
+                  "property float y\r\nproperty float z\r\nelement face 1\r\nproperty list uchar int vertex_indices"
+                  "\r\nend_header\r\n0 0 0\r\n1 0 0\r\n0 1 0\r\n3 0 1 2\r\n");
+  EXPECT_EQ(load_mesh(def_for(crlf)).triangles.size(), 1u);
+  // A face index beyond the vertex count: assimp's PLY reader passes it on and its triangulation
+  // read out of bounds (tests/fuzz/regression/mesh/ply-face-index-out-of-range.bin).
+  const std::string index = dir.write(
+      "index.ply", "ply\nformat ascii 1.0\nelement vertex 3\n" + vertices +
+                       "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n"
+                       "4 0 1 2 7\n");
+  EXPECT_EQ(error_of(def_for(index)),
+            "scenario.yaml:12:3: station.mesh: mesh file '" + index +
+                "': face 0 of mesh 0 refers to vertex 7 (got an index out of range, expected < 3, the mesh's vertex "
+                "count)");
+  EXPECT_EQ(load_mesh(def_for(kData + "box.ply")).triangles.size(), 12u);
+}
+
 TEST(MeshErrors, NoMeshesNoFacesNoTriangles) {
   const TempDir dir;
   const std::string gltf = dir.write(

@@ -56,6 +56,10 @@ class YamlNode {
   const std::string& key_path() const { return key_path_; }
   [[noreturn]] void fail(const std::string& problem) const;
   std::string describe_value() const;  // "got ..." text of this node
+  // The yaml-cpp node, for readers that walk a document themselves (agents/config.cpp). A node
+  // from load_file/load_string has passed the whole-document checks: size, syntax, every key a
+  // name and given once, the alias-expanded size.
+  const YAML::Node& yaml() const { return node_; }
 
  private:
   YAML::Node node_;

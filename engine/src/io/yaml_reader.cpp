@@ -31,6 +31,17 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
   return prev[b.size()];
 }
 
+
+const char* kind_of(const YAML::Node& n) {
+  switch (n.Type()) {
+    case YAML::NodeType::Map: return "a map";
+    case YAML::NodeType::Sequence: return "a list";
+    case YAML::NodeType::Null: return "nothing";
+    case YAML::NodeType::Scalar: return "a scalar";
+    default: return "nothing";
+  }
+}
+
 // Every map of the document: a key given twice is refused at its second place (yaml-cpp keeps
 // both and a lookup returns the first: the second was silently ignored). The walk also bounds the
 // document's size after alias expansion (an alias repeated many times multiplies it).
@@ -43,8 +54,13 @@ void check_tree(const YAML::Node& n, const std::string& file, const std::string&
   if (n.IsMap()) {
     std::map<std::string, int> first_line;
     for (const auto& kv : n) {
-      const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string("?");
       const YAML::Mark m = kv.first.Mark();
+      // Every reader looks keys up by name: a list, a map or nothing as a key ("? [a, b]: 1",
+      // found by tests/fuzz/fuzz_sweep) is refused here, once, for every file.
+      if (!kv.first.IsScalar())
+        throw LoadError({file, m.line + 1, m.column + 1}, path,
+                        fmt::format("a key must be a name (got {} as key)", kind_of(kv.first)));
+      const std::string key = kv.first.Scalar();
       const auto [it, fresh] = first_line.emplace(key, m.line + 1);
       if (!fresh)
         throw LoadError({file, m.line + 1, m.column + 1}, join_key(path, key),
@@ -53,16 +69,6 @@ void check_tree(const YAML::Node& n, const std::string& file, const std::string&
     }
   } else if (n.IsSequence()) {
     for (std::size_t i = 0; i < n.size(); ++i) check_tree(n[i], file, fmt::format("{}[{}]", path, i), visited);
-  }
-}
-
-const char* kind_of(const YAML::Node& n) {
-  switch (n.Type()) {
-    case YAML::NodeType::Map: return "a map";
-    case YAML::NodeType::Sequence: return "a list";
-    case YAML::NodeType::Null: return "nothing";
-    case YAML::NodeType::Scalar: return "a scalar";
-    default: return "nothing";
   }
 }
 

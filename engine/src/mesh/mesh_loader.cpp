@@ -7,6 +7,7 @@
 #include <assimp/scene.h>
 
 #include <bit>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -15,6 +16,7 @@
 #include <unordered_map>
 
 #include "docksim/input_limits.h"
+#include "ply_header.h"
 
 namespace docksim {
 namespace {
@@ -109,6 +111,21 @@ void check_def(const MeshDef& def) {
   }
 }
 
+// A file named .ply, or one that starts like a PLY file (assimp also picks its reader by content),
+// gets docksim's header check first (ply_header.h: assimp 5.2 hangs on some malformed headers).
+template <class Fail>
+void check_ply_header(const std::string& path, const Fail& fail, const std::string& file) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return;  // assimp reports the file it cannot open
+  std::string head(kMaxPlyHeaderBytes, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext != ".ply" && !looks_like_ply(head)) return;
+  if (const std::string why = ply_header_problem(head); !why.empty()) throw fail(file + ": " + why);
+}
+
 }  // namespace
 
 MeshDef default_mesh_def() { return MeshDef{}; }
@@ -162,6 +179,7 @@ TriangleMesh load_mesh(const MeshDef& def) {
   // welds by position alone (STL carries a normal per facet, which would keep every facet apart).
   if (const std::string why = file_size_problem(def.path, kMaxMeshFileBytes, "mesh file"); !why.empty())
     throw fail(file + ": " + why);
+  check_ply_header(def.path, fail, file);
   Assimp::Importer importer;
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   importer.SetPropertyBool(AI_CONFIG_IMPORT_NO_SKELETON_MESHES, true);  // no fake bone meshes
@@ -189,6 +207,24 @@ TriangleMesh load_mesh(const MeshDef& def) {
   if (faces_in_file > kMaxMeshTriangles) {
     throw fail(file + " has too many faces (got " + std::to_string(faces_in_file) + ", expected at most " +
                std::to_string(kMaxMeshTriangles) + ", the limit)");
+  }
+  // assimp's post-processing trusts the importers' indices; some importers (PLY in assimp 5.2) pass
+  // a file's out-of-range vertex index through, and triangulation then reads out of bounds (found
+  // by tests/fuzz/fuzz_mesh). Checked here, before any post-processing step.
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    const aiMesh* mesh = scene->mMeshes[m];
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+      const aiFace& face = mesh->mFaces[f];
+      if (face.mNumIndices > 0 && face.mIndices == nullptr)
+        throw fail(file + ": face " + std::to_string(f) + " of mesh " + std::to_string(m) + " has no vertex indices");
+      for (unsigned k = 0; k < face.mNumIndices; ++k) {
+        if (face.mIndices[k] >= mesh->mNumVertices) {
+          throw fail(file + ": face " + std::to_string(f) + " of mesh " + std::to_string(m) + " refers to vertex " +
+                     std::to_string(face.mIndices[k]) + " (got an index out of range, expected < " +
+                     std::to_string(mesh->mNumVertices) + ", the mesh's vertex count)");
+        }
+      }
+    }
   }
   scene = importer.ApplyPostProcessing(flags);
   if (scene == nullptr) {

@@ -1,0 +1,62 @@
+#!/usr/bin/env bash
+# Long libFuzzer runs of every reader harness (tests/fuzz), from the committed seed corpora:
+#   bench/fuzz.sh [RUNS] [JOBS] [TARGET ...]     (default 1000000 executions per target, 2 at a time)
+# Needs the fuzz preset built: cmake --preset fuzz && cmake --build --preset fuzz -j2
+# Writes bench/results/<machine>/fuzz.csv (one row per target: executions, seconds, executions per
+# second, peak memory, corpus growth, result) and the libFuzzer logs to build-fuzz/fuzz-long/. A
+# crash, leak, sanitizer report or input slower than 1 s stops that target; its input is in
+# build-fuzz/fuzz-long/<target>/artifacts/ (make it a regression input under tests/fuzz/regression/).
+set -uo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+runs=${1:-1000000}
+jobs=${2:-2}
+shift 2 2>/dev/null || shift $#
+targets=("$@")
+[ ${#targets[@]} -eq 0 ] && targets=(scenario vehicle mesh actions npz sweep)
+build=$root/build-fuzz
+work=$build/fuzz-long
+cpu=$(grep -m1 'model name' /proc/cpuinfo | sed 's/.*: //; s/(R)//g; s/(TM)//g; s/ CPU//; s/@.*//; s/ *$//' | tr ' ' '-' | tr -s '-')
+out="$root/bench/results/$(nproc)core-${cpu:-unknown}"
+mkdir -p "$out" "$work"
+load=$(cut -d" " -f1-3 /proc/loadavg)
+
+csv=$out/fuzz.csv
+[ -f "$csv" ] || echo "target,executions,seconds,executions_per_second,peak_rss_mb,seed_inputs,corpus_inputs,result,compiler,date,load_average_at_start,jobs" > "$csv"
+
+# One target: its libFuzzer run, then its row of the CSV (appended as it ends, so an interrupted
+# batch keeps the targets it finished; an earlier row of the same target stays: the file is a history).
+run_one() {
+  local t=$1 start end status execs rss seeds corpus secs rate result
+  start=$(date +%s.%N)
+  LSAN_OPTIONS=suppressions=$root/tests/fuzz/lsan.supp ASAN_OPTIONS=detect_leaks=1 \
+    "$root/tests/fuzz/run_fuzz.sh" "$build/tests/fuzz/fuzz_$t" "$root/tests/fuzz/corpus/$t" "$work/$t" \
+    -runs="$runs" > "$work/$t.log" 2>&1
+  status=$?
+  end=$(date +%s.%N)
+  execs=$(grep -m1 'stat::number_of_executed_units' "$work/$t.log" | awk '{print $2}')
+  rss=$(grep -m1 'stat::peak_rss_mb' "$work/$t.log" | awk '{print $2}')
+  seeds=$(ls "$root/tests/fuzz/corpus/$t" | wc -l)
+  corpus=$(ls "$work/$t/corpus" | wc -l)
+  secs=$(awk -v a="$start" -v b="$end" 'BEGIN { printf "%.1f", b - a }')
+  rate=$(awk -v n="${execs:-0}" -v s="$secs" 'BEGIN { printf "%.1f", n / s }')
+  if [ "$status" -eq 0 ]; then result=clean; else result="FAILED: $(ls "$work/$t/artifacts" | head -1)"; fi
+  echo "$t,${execs:-0},$secs,$rate,${rss:-},$seeds,$corpus,$result,$(clang++-14 --version | head -1 | sed 's/,//g'),$(date -u +%Y-%m-%d),$load,$jobs" >> "$csv"
+  printf '%-9s %10s executions in %8.1f s (%s/s), %s\n' "$t" "${execs:-0}" "$secs" "$rate" "$result"
+  [ "$status" -eq 0 ]
+}
+
+failed=0
+i=0
+pids=()
+for t in "${targets[@]}"; do
+  run_one "$t" &
+  pids+=($!)
+  i=$((i + 1))
+  if [ $((i % jobs)) -eq 0 ]; then
+    for p in "${pids[@]}"; do wait "$p" || failed=1; done
+    pids=()
+  fi
+done
+for p in "${pids[@]}"; do wait "$p" || failed=1; done
+echo "results in $csv"
+exit $failed

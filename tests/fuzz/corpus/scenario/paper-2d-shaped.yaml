@@ -1,0 +1,50 @@
+# paper-2d (the paper's planar task, R_continuous) plus docksim's potential-based shaping toward
+# the docking axis (scenarios/README.md "Shaping"; an ablation of issue 12: the same optimal
+# policy, a denser signal against parking the nose beside the tube). Otherwise paper-2d.yaml.
+name: paper-2d-shaped
+description: DeepLeng planar docking, R_continuous + docking-axis shaping (weight 1000 per rad)
+mode: planar
+seed: 0
+time:
+  control_step: 0.5        # [s] the paper's agent step
+  physics_step: 0.01       # [s] Bullet substep (50 per control step)
+  max_steps: 150           # the paper's evaluation episodes
+water:
+  density: 1028.0          # [kg/m^3]
+current:
+  type: none
+vehicle: ../assets/vehicles/deepleng.yaml
+station:
+  pose: {position: [0.0, 0.0, 2.0], yaw: 0.0}   # station frame: at the origin, 2 m deep, opening facing -x
+  mesh:
+    file: ../assets/stations/funnel_station.obj  # origin = nose goal, 1.8 m inside the 0.34 m bore
+    units: m
+  collisions: true
+  docking:
+    goal: [0.0, 0.0, 0.0]                          # nose at the station origin, heading +x
+    region: {length: 3.5, half_angle_y: 0.4, half_angle_z: 0.3}
+    # Docked = the nose in the bore (the capture volume: the funnel's 1.8 m tube, 10 mm inside
+    # its 0.17 m inner wall) with the heading within 0.3 rad. The station has
+    # walls, so the paper's open-water box (|y| <= 1 m) would also count a nose lying beside the tube.
+    capture_volume: {shape: cylinder, radius: 0.16, x_range: [-1.8, 0.0]}
+    success: {type: capture, yaw_tolerance: 0.3, hold_steps: 1}
+task:
+  actuated: [surge, lat_rear, lat_front]           # the paper's 3 actions
+  workspace: {x: [-9.0, 9.0], y: [-9.0, 9.0]}      # [m] nose, station frame
+  spawn:
+    type: band
+    band: [7.0, 8.6]       # [m] |x| and |y| each, four quadrants
+    yaw_noise: 0.2         # [rad] std around pointing at the station
+  terminate_on_collision: false
+  reward:
+    type: continuous
+    w_distance_outside: 30.0
+    w_distance_inside: 5.0
+    w_thrust: [2.0, 5.0, 5.0]
+    w_y: 1.2
+    w_yaw: 1.3
+    goal: 15000.0
+    violation: -25000.0
+    shaping: {type: docking_axis, weight: 1000.0, gamma: 0.99}   # gamma: the agents' discount factor
+outputs:
+  dir: runs/paper-2d-shaped
