@@ -8,6 +8,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include "docksim/output_dir.h"
@@ -124,6 +125,47 @@ TEST_F(OutputDir, ClearKeepsTheKeptEntries) {
   EXPECT_TRUE(fs::exists(fs::path(run) / "claim.lock"));
   EXPECT_FALSE(fs::exists(fs::path(run) / "episodes"));
   EXPECT_FALSE(fs::exists(fs::path(run) / "summary.json"));
+}
+
+// One writer per directory: a second lock on it fails while the first is held (in another
+// process, as a second `docksim train` would be, and in this one: flock is per open file), and is
+// free again once the first is released — or once its process dies, with no lock file left.
+TEST_F(OutputDir, ADirectoryLockRefusesASecondWriter) {
+  const std::string run = (root_ / "train" / "seed_0").string();
+  auto second_lock_message = [&] {
+    try {
+      DirLock again(run, "--out");
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  {
+    const DirLock lock(run, "--out");  // creates the directory
+    EXPECT_TRUE(fs::is_directory(run));
+    EXPECT_EQ(second_lock_message(), "--out " + run + ": another docksim process is writing this directory (it "
+                                      "holds its lock); wait for it to end, or choose another --out");
+    const pid_t child = ::fork();
+    if (child == 0) {
+      // The child shares the parent's locked descriptor (O_CLOEXEC closes it only at exec); its own
+      // open is a second lock, refused like another process's.
+      _exit(second_lock_message().empty() ? 1 : 0);
+    }
+    int status = 0;
+    ::waitpid(child, &status, 0);
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "the child got the lock";
+  }
+  EXPECT_EQ(second_lock_message(), "");  // released
+  // A process that dies holding the lock leaves nothing behind.
+  const pid_t child = ::fork();
+  if (child == 0) {
+    const DirLock lock(run, "--out");
+    _exit(0);  // no destructor: the kernel drops the lock
+  }
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  EXPECT_EQ(second_lock_message(), "");
+  EXPECT_TRUE(fs::is_empty(run));
 }
 
 }  // namespace

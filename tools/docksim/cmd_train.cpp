@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <memory>
 
 #include <unistd.h>
@@ -119,6 +120,10 @@ int train(const TrainOptions& o) {
   }
   const std::unique_ptr<agents::DataParallel> world = data_parallel_world();  // null without mpirun
   const bool rank0 = !world || world->rank() == 0;
+  // One training per directory: a second `docksim train` into a directory being trained (say
+  // --resume while the first still runs) is refused here, before anything is written or cleared.
+  std::optional<DirLock> dir_lock;
+  if (rank0) dir_lock.emplace(run_dir(), "--out");
   if (o.force && rank0) clear_output_dir(run_dir(), dir_rules);
   nn::tune_allocator();
   agents::TrainOptions t;

@@ -60,4 +60,21 @@ class StagedDir {
   bool committed_ = false;
 };
 
+// One writer per directory: an exclusive lock on the directory itself (flock on its descriptor,
+// opened close-on-exec), held until destruction; the kernel drops it when the process dies, so a
+// killed writer never leaves a stale lock and there is no lock file to clean up. Creates `dir`
+// if needed. Throws std::invalid_argument (exit status 2) naming `option` and the directory when
+// another process holds it, std::runtime_error with the system's reason when it cannot be opened.
+// (flock on NFS is mapped to byte-range locks by Linux; not tested there.)
+class DirLock {
+ public:
+  DirLock(const std::string& dir, const std::string& option);
+  ~DirLock();
+  DirLock(const DirLock&) = delete;
+  DirLock& operator=(const DirLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
 }  // namespace docksim

@@ -6,6 +6,12 @@
 #include <stdexcept>
 #include <system_error>
 
+#include <cerrno>
+#include <cstring>
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <fmt/format.h>
 
 #include "docksim/temp_files.h"
@@ -114,6 +120,28 @@ void StagedDir::commit() {
   forget_temp(old);
   if (ec) throw std::runtime_error(fmt::format("replaced {}, but cannot remove the old one left in {}: {}", dir_, old,
                                                ec.message()));
+}
+
+DirLock::DirLock(const std::string& dir, const std::string& option) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw std::runtime_error(fmt::format("cannot create {}: {}", dir, ec.message()));
+  fd_ = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd_ < 0) throw std::runtime_error(fmt::format("cannot open {}: {}", dir, std::strerror(errno)));
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    const int err = errno;
+    ::close(fd_);
+    fd_ = -1;
+    if (err == EWOULDBLOCK)
+      throw std::invalid_argument(fmt::format("{} {}: another docksim process is writing this directory (it holds "
+                                              "its lock); wait for it to end, or choose another {}", option, dir,
+                                              option));
+    throw std::runtime_error(fmt::format("cannot lock {}: {}", dir, std::strerror(err)));
+  }
+}
+
+DirLock::~DirLock() {
+  if (fd_ >= 0) ::close(fd_);  // closing the last descriptor releases the lock
 }
 
 }  // namespace docksim
