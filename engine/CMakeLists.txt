@@ -39,6 +39,7 @@ add_library(docksim
   src/task/reward.cpp
   src/task/spawn.cpp
   src/task/hull_placement.cpp
+  src/task/free_surface.cpp
   src/task/env.cpp
   src/task/contact_quality.cpp
   src/task/success_tracker.cpp

@@ -10,6 +10,7 @@
 
 #include "baseline/los_pid.h"
 #include "docksim/env.h"
+#include "docksim/free_surface.h"
 #include "rollout.h"
 #include "support/test_scenarios.h"
 
@@ -134,6 +135,61 @@ TEST(Env, LeavingTheWorkspaceTerminatesWithTheViolationReward) {
   EXPECT_TRUE(r.terminated);
   EXPECT_EQ(r.info.reason, EndReason::kLeftWorkspace);
   EXPECT_EQ(r.reward, -25000.0);
+}
+
+// docksim has no free surface (free_surface.h): the highest point of the capsule hull, exactly.
+TEST(FreeSurface, TheHullsHighestPointIsExact) {
+  HullDef hull{.length = 3.0, .diameter = 0.28, .center_B = Vec3(-0.15, 0.0, 0.0)};
+  const Vec3 p(1.0, 2.0, 5.0);
+  // Level: the centre's depth minus the radius (the body offset is along x: no depth change).
+  EXPECT_DOUBLE_EQ(hull_top_z(hull, p, Quat::Identity()), 5.0 - 0.14);
+  // Nose straight up (pitch +90 deg: body x points to -z): the hull centre, 0.15 m behind the
+  // origin, sinks by 0.15 m, and the top is half the length above it.
+  const Quat up(Eigen::AngleAxisd(M_PI / 2, Vec3::UnitY()));
+  EXPECT_NEAR(hull_top_z(hull, p, up), 5.0 + 0.15 - 1.5, 1e-12);
+  // Pitch 30 deg nose down (body x to +z): the centre rises by 0.15 sin 30, and the tail end of
+  // the axis, (L/2 - r) sin 30 above the centre, is the highest, a radius below the top.
+  const Quat down(Eigen::AngleAxisd(-M_PI / 6, Vec3::UnitY()));
+  const double centre_z = 5.0 - 0.15 * std::sin(M_PI / 6);
+  EXPECT_NEAR(hull_top_z(hull, p, down), centre_z - (1.5 - 0.14) * 0.5 - 0.14, 1e-12);
+  // Rolling a level hull changes nothing.
+  EXPECT_NEAR(hull_top_z(hull, p, Quat(Eigen::AngleAxisd(1.0, Vec3::UnitX()))), 5.0 - 0.14, 1e-12);
+  EXPECT_FALSE(hull_breaks_surface(hull, Vec3(0, 0, 0.141), Quat::Identity()));
+  EXPECT_TRUE(hull_breaks_surface(hull, Vec3(0, 0, 0.14), Quat::Identity()));
+}
+
+// A 6-DOF episode whose hull reaches the surface ends there, with reason `surfaced` and the
+// workspace violation's reward; a start with the hull out of the water is refused.
+TEST(FreeSurface, SurfacingEndsASixDofEpisode) {
+  // pyramid-3d's station is 5 m deep and its workspace keeps the nose 0.5 m below the surface;
+  // open the workspace upwards so that only the surface can end the climb.
+  auto s = std::make_shared<const ScenarioDef>(load_scenario(
+      test::source_path("scenarios/pyramid-3d.yaml"), {{"task.workspace.z", "[-30.0, 4.5]"}}));
+  DockingEnv env(s);
+  EXPECT_THROW(env.reset_to(Vec3(-6.0, 0.0, -4.9), 0.0), std::invalid_argument);  // 0.1 m deep, radius 0.14
+  env.reset_to(Vec3(-6.0, 0.0, -3.5), 0.0);  // level, 1.5 m deep
+  // Command the vertical thrusters upwards (the sign of each one's heave force).
+  const Eigen::Matrix<double, 6, Eigen::Dynamic> B = thrust_allocation(s->vehicle);
+  std::vector<double> climb(5, 0.0);
+  for (int i = 3; i < 5; ++i) climb[static_cast<std::size_t>(i)] = B(2, i) > 0 ? -1.0 : 1.0;
+  StepResult r;
+  double last_top = 1.5 - 0.14;
+  int steps = 0;
+  for (; steps < 150 && !r.terminated && !r.truncated; ++steps) {
+    r = env.step(climb);
+    const double top = hull_top_z(s->vehicle.hull, env.state().body.p_W, env.state().body.q_WB);
+    if (!r.terminated) {
+      EXPECT_GT(top, 0.0) << "step " << steps;  // still under water: the episode goes on
+      last_top = top;
+    } else {
+      EXPECT_LE(top, 0.0);  // ends on the first step that reaches the surface
+    }
+  }
+  ASSERT_TRUE(r.terminated) << "the hull never reached the surface in " << steps << " steps";
+  EXPECT_EQ(r.info.reason, EndReason::kSurfaced);
+  EXPECT_STREQ(to_string(r.info.reason), "surfaced");
+  EXPECT_EQ(r.reward, s->task.reward.violation);
+  EXPECT_LT(last_top, 1.0);  // it did climb
 }
 
 TEST(Env, ActionsAreClippedAndNonFiniteRejected) {

@@ -31,7 +31,7 @@ void read_action(py::handle action, const Box& space, std::vector<double>& out);
 void read_actions(py::handle actions, int n, const Box& space, std::vector<std::vector<double>>& out);
 
 // The info dictionary of one step (env.h StepInfo): success, reason ("none" while the episode
-// goes on, else docked, left_workspace, collision, diverged, time_limit), steps, distance,
+// goes on, else docked, left_workspace, surfaced, collision, diverged, time_limit), steps, distance,
 // inside_region, inside_capture, held_steps, arrival_speed (only in the success pose),
 // thrust_impulse [N s] and thrust_energy [J] (docs/outputs.md),
 // contact {onsets, time_s, max_impulse, first_speed (only after a contact), by_zone {...}},

@@ -47,6 +47,8 @@ expect_error "an hour-long control step at 0.1 ms" "--physics-step: too many phy
   "$bin" simulate "$veh" --actions "$demo" --control-step 3600 --physics-step 0.0001 --out "$tmp/never.csv"
 expect_error "a start inside the station" "--start: the pose (-0.5, 0, 2) m, (0, 0, 0) rad puts the vehicle's hull into the station's walls" \
   "$bin" simulate "$root/scenarios/paper-2d.yaml" --actions "$demo" --start -0.5,0,2,0,0,0 --out "$tmp/never.csv"
+expect_error "a start with the hull out of the water" "--start: the pose (0, 0, 0.1) m, (0, 0, 0) rad puts part of the vehicle's hull out of the water (its top at depth -0.04 m" \
+  "$bin" simulate "$veh" --actions "$demo" --start 0,0,0.1,0,0,0 --out "$tmp/never.csv"
 printf 'surge,lat_rear\n0.5\n' > "$tmp/cols.csv"
 expect_error "wrong column count" "cols.csv:2:1: wrong number of columns (got 1, expected 2 as in the header)" \
   "$bin" simulate "$veh" --actions "$tmp/cols.csv" --out "$tmp/never.csv"

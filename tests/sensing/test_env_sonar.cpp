@@ -55,7 +55,7 @@ TEST(EnvSonar, AltimeterOverTheSeabedGivesDepthMinusZ) {
   const double tilt[4] = {0.0, 20 * kDeg, 35 * kDeg, std::acos(std::cos(30 * kDeg) * std::cos(40 * kDeg))};
   const double dz[4] = {0.0, 0.0, 0.1, 0.0};
   double worst = 0.0;
-  for (double z_S : {-2.0, 0.0, 1.5})
+  for (double z_S : {-1.5, 0.0, 1.5})  // world depths 0.5, 2, 3.5 m: the hull below the surface
     for (double yaw : {0.0, 0.7, -2.0})
       for (const Vec3& xy : {Vec3(-7, 0, 0), Vec3(-5, 6, 0), Vec3(4, -7, 0)}) {
         const StepResult r = env.reset_to(Vec3(xy.x(), xy.y(), z_S), yaw);

@@ -12,6 +12,7 @@
 #include "docksim/kinematics.h"
 #include "docksim/scenario.h"
 #include "docksim/error.h"
+#include "docksim/free_surface.h"
 #include "docksim/simulator.h"
 #include "docksim/trajectory_io.h"
 
@@ -77,20 +78,36 @@ int run_simulate(const SimulateOptions& o) {
           "--start: the pose ({:g}, {:g}, {:g}) m, ({:g}, {:g}, {:g}) rad puts the vehicle's hull into the station's walls "
           "(expected a pose in free water)", eta0(0), eta0(1), eta0(2), eta0(3), eta0(4), eta0(5)));
   }
+  {  // docksim models a fully submerged hull (free_surface.h)
+    const bool planar = sim.mode == Mode::kPlanar;
+    const Quat q = quat_from_euler(planar ? 0.0 : eta0(3), planar ? 0.0 : eta0(4), eta0(5));
+    if (hull_breaks_surface(model->vehicle.hull, eta0.head<3>(), q))
+      throw std::invalid_argument(fmt::format(
+          "--start: the pose ({:g}, {:g}, {:g}) m, ({:g}, {:g}, {:g}) rad puts part of the vehicle's hull out of the water "
+          "(its top at depth {:.3g} m; expected the whole hull below the surface, z > 0 down)", eta0(0), eta0(1), eta0(2),
+          eta0(3), eta0(4), eta0(5), hull_top_z(model->vehicle.hull, eta0.head<3>(), q)));
+  }
   State s = simulator.initial_state(eta0, nu0, o.seed);
 
   AtomicFile file(o.out);
   write_csv_header(file.out(), trajectory_columns(model->vehicle));
   write_trajectory_values(file.out(), s);
   file.out() << '\n';
+  bool surfaced = false;
   for (const auto& cmd : actions) {
     simulator.step(s, cmd);
     if (s.status != SimStatus::kOk) break;
     write_trajectory_values(file.out(), s);
     file.out() << '\n';
+    surfaced = hull_breaks_surface(model->vehicle.hull, s.body.p_W, s.body.q_WB);
+    if (surfaced) break;  // the row where it happened is the last
   }
   file.commit();
   if (s.status != SimStatus::kOk) std::fprintf(stderr, "warning: %s; trajectory ends there\n", s.warning.c_str());
+  if (surfaced)
+    std::fprintf(stderr, "warning: the hull reached the water's surface at control step %lld (t = %g s; docksim models a "
+                 "fully submerged hull, so the trajectory ends there; %zu of %zu action rows used)\n",
+                 static_cast<long long>(s.step), s.step * sim.control_step, static_cast<std::size_t>(s.step), actions.size());
   const Vec6 e = eta(s);
   std::printf("simulated %s, %s mode, %lld control steps of %g s (%d substeps of %g s)\n", model->vehicle.name.c_str(),
               to_string(sim.mode), static_cast<long long>(s.step), sim.control_step, model->substeps_per_control,

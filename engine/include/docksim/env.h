@@ -47,7 +47,8 @@ struct Box {
   bool contains(std::span<const float> x) const;
 };
 
-enum class EndReason { kNone, kDocked, kLeftWorkspace, kCollision, kDiverged, kTimeLimit };
+// kSurfaced: part of the hull reached the free surface (free_surface.h; docksim models a submerged hull).
+enum class EndReason { kNone, kDocked, kLeftWorkspace, kCollision, kDiverged, kTimeLimit, kSurfaced };
 const char* to_string(EndReason r);
 
 struct StepInfo {

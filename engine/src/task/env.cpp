@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "docksim/free_surface.h"
 #include "docksim/hull_placement.h"
 #include "docksim/kinematics.h"
 #include "task/env_sensors.h"
@@ -22,6 +23,7 @@ const char* to_string(EndReason r) {
     case EndReason::kCollision: return "collision";
     case EndReason::kDiverged: return "diverged";
     case EndReason::kTimeLimit: return "time_limit";
+    case EndReason::kSurfaced: return "surfaced";
   }
   return "?";
 }
@@ -139,6 +141,12 @@ StepResult DockingEnv::reset_to(const Vec3& p_S, double yaw_S, std::uint64_t cur
     throw std::invalid_argument(fmt::format("the start ({:g}, {:g}, {:g}) m, yaw {:g} rad in the station frame puts the "
                                             "vehicle's hull into the station's walls (expected a pose in free water)",
                                             p_S.x(), p_S.y(), p_S.z(), yaw_S));
+  const Vec3 p_W = frame_.to_world(p_S);
+  if (hull_breaks_surface(model_->vehicle.hull, p_W, q_WB))
+    throw std::invalid_argument(fmt::format("the start ({:g}, {:g}, {:g}) m in the station frame puts part of the "
+                                            "vehicle's hull out of the water (its top at world depth {:.3g} m; expected "
+                                            "the whole hull below the surface, depth > 0)",
+                                            p_S.x(), p_S.y(), p_S.z(), hull_top_z(model_->vehicle.hull, p_W, q_WB)));
   return start(p_S, yaw_S, current_seed);
 }
 
@@ -185,6 +193,8 @@ StepResult DockingEnv::step(std::span<const double> action) {
     const double x = rel(i) + goal(i);
     left = left || x < t.workspace_min_S(i) || x > t.workspace_max_S(i);
   }
+  // docksim models a fully submerged hull: an episode ends where the hull reaches the surface.
+  const bool surfaced = hull_breaks_surface(model_->vehicle.hull, state_.body.p_W, state_.body.q_WB);
   const bool diverged = state_.status != SimStatus::kOk;
   const bool collided = t.terminate_on_collision && !state_.contact_events.empty();
 
@@ -192,6 +202,7 @@ StepResult DockingEnv::step(std::span<const double> action) {
   if (diverged) info_.reason = EndReason::kDiverged;
   else if (success) info_.reason = EndReason::kDocked;
   else if (left) info_.reason = EndReason::kLeftWorkspace;
+  else if (surfaced) info_.reason = EndReason::kSurfaced;
   else if (collided) info_.reason = EndReason::kCollision;
   const bool terminated = info_.reason != EndReason::kNone;
   const bool truncated = !terminated && state_.step >= t.max_steps;
@@ -211,7 +222,7 @@ StepResult DockingEnv::step(std::span<const double> action) {
   in.thrust = thrust_act_;
   in.inside_region = inside;
   in.success = success && !diverged;
-  in.left_workspace = left && !success && !diverged;
+  in.left_workspace = (left || surfaced) && !success && !diverged;  // surfacing is leaving the modelled world
   in.mode = mode;
   in.shaping = shaping_reward(t.reward.shaping, phi, shaping_potential(t.reward.shaping, rel, mode), terminated);
   const double r = diverged ? 0.0 : reward(t.reward, in, info_.reward_terms);
