@@ -24,6 +24,14 @@ check "same inputs give a byte-identical trajectory" $?
 check "simulate 6dof with current and finer step" $?
 awk -F, 'NR==2 {exit !($4 == 2)}' "$tmp/traj.csv"
 check "default start depth is 2 m" $?
+# A scenario's map obstacles collide in simulate as in run: full surge from 3 m in front of
+# sonar-2d's pile (radius 0.3 m at y = -8) stops with the nose on it (centre y = -8 + 0.3 + 1.35),
+# not 15 m beyond it.
+{ echo surge; for i in $(seq 30); do echo 1; done; } > "$tmp/surge.csv"
+"$bin" simulate "$root/scenarios/sonar-2d.yaml" --actions "$tmp/surge.csv" --start -2.5,-5,2,0,0,-1.5707963 \
+  --out "$tmp/pile.csv" > /dev/null &&
+  awk -F, 'END {exit !($3 > -6.40 && $3 < -6.30)}' "$tmp/pile.csv"
+check "simulate: the vehicle stops at the scenario's map obstacle" $?
 "$bin" simulate --help | grep -q -- "--control-step"
 check "simulate --help lists its options" $?
 

@@ -35,7 +35,7 @@ struct SimulateOptions {
 };
 
 int run_simulate(const SimulateOptions& o) {
-  // A vehicle file alone, or a scenario (its vehicle, station, water, current and first spawn).
+  // A vehicle file alone, or a scenario (its vehicle, station, map, water, current and first spawn).
   std::vector<std::string> warnings;
   std::optional<ScenarioDef> scenario;
   if (is_scenario_file(o.input)) {
@@ -58,8 +58,8 @@ int run_simulate(const SimulateOptions& o) {
     current.velocity_W = Vec3(o.current[0], o.current[1], o.current[2]);
   }
   auto actions = read_actions_csv(o.actions, vehicle);
-  std::vector<TriangleMesh> meshes;
-  if (scenario && scenario->station_mesh_W && scenario->station.collisions) meshes.push_back(*scenario->station_mesh_W);
+  // A scenario's station, obstacles and seabed collide as in `docksim run` (collision_meshes).
+  std::vector<TriangleMesh> meshes = scenario ? collision_meshes(*scenario) : std::vector<TriangleMesh>{};
   auto model = compile_model(vehicle, current, sim, scenario ? scenario->station : StationDef{}, std::move(meshes));
   Simulator simulator(model);
   Vec6 eta0, nu0 = Vec6::Zero();

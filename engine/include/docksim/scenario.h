@@ -74,8 +74,10 @@ ScenarioDef load_scenario(const std::string& path, const std::vector<ScenarioOve
 // vehicle file. Throws LoadError if it cannot be read.
 bool is_scenario_file(const std::string& path);
 
-// The Model a scenario compiles to. Its static collision meshes are the station mesh (if
+// The static collision meshes of a scenario, in the world frame: the station mesh (if
 // station.collisions), then the obstacles and the seabed (if map.collisions).
+std::vector<TriangleMesh> collision_meshes(const ScenarioDef& s);
+// The Model a scenario compiles to, with collision_meshes(s).
 std::shared_ptr<const Model> compile_scenario(const ScenarioDef& s);
 
 // The occupancy map of s.map_scene. Built on the first call (0.05-1 s for the shipped scenarios)

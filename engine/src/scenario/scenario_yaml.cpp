@@ -433,14 +433,18 @@ ScenarioDef read_scenario(const YamlNode& root, const std::string& path) {
   return s;
 }
 
-std::shared_ptr<const Model> compile_scenario(const ScenarioDef& s) {
+std::vector<TriangleMesh> collision_meshes(const ScenarioDef& s) {
   std::vector<TriangleMesh> meshes;
   if (s.station_mesh_W && s.station.collisions) meshes.push_back(*s.station_mesh_W);
   if (s.map_collisions) {
     for (const TriangleMesh& m : s.obstacle_meshes_W) meshes.push_back(m);
     if (s.seabed_mesh_W) meshes.push_back(*s.seabed_mesh_W);
   }
-  return compile_model(s.vehicle, s.current, s.sim, s.station, std::move(meshes));
+  return meshes;
+}
+
+std::shared_ptr<const Model> compile_scenario(const ScenarioDef& s) {
+  return compile_model(s.vehicle, s.current, s.sim, s.station, collision_meshes(s));
 }
 
 }  // namespace docksim
