@@ -46,3 +46,9 @@ if(mujoco_FOUND)
 else()
   message(STATUS "MuJoCo not found (Debian: libmujoco-dev): bench/docksim_bench_mujoco is not built")
 endif()
+
+# Soak: 1e6 random-action steps planar and 6-DOF in a 0.45 m/s cross-current, every state checked
+# (not a Google Benchmark program; its figure: bench/results/<machine>/soak.csv).
+add_executable(docksim_soak soak.cpp)
+target_compile_definitions(docksim_soak PRIVATE DOCKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(docksim_soak PRIVATE docksim)
