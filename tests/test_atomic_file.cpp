@@ -2,6 +2,8 @@
 // each writer (two writers of one path never tear each other's file), nothing left behind, and
 // errors that name the path and the system's reason.
 #include <gtest/gtest.h>
+
+#include <cerrno>
 #include <unistd.h>
 
 #include <filesystem>
@@ -85,5 +87,18 @@ TEST(AtomicFile, ErrorsNameThePathAndTheReason) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("plain_file/out.csv: Not a directory"), std::string::npos) << e.what();
   }
+  fs::remove_all(d);
+}
+
+// A full disk is reported as one: the buffered stream fails long after the write that hit
+// ENOSPC, so AtomicFile asks the file system again (probe_write_error). /dev/full is a device
+// whose every write fails with ENOSPC; a writable file probes clean.
+TEST(AtomicFile, AFullDiskIsNamedAsOne) {
+  EXPECT_EQ(docksim::probe_write_error("/dev/full"), ENOSPC);
+  const fs::path d = fresh_dir("probe");
+  std::ofstream(d / "ok") << "x";
+  EXPECT_EQ(docksim::probe_write_error((d / "ok").string()), 0);
+  EXPECT_EQ(fs::file_size(d / "ok"), 2u);  // the probe appends one byte: only ever to a temporary
+  EXPECT_EQ(docksim::probe_write_error((d / "missing" / "x").string()), ENOENT);
   fs::remove_all(d);
 }

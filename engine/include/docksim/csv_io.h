@@ -46,6 +46,11 @@ class AtomicFile {
 // fsync of a closed file's data (throws std::runtime_error with the system's reason).
 void sync_file(const std::string& path);
 
+// Why writing to `path` fails now: the errno of appending one byte to it and flushing (ENOSPC on
+// a full disk, EIO, ...), or 0 when that works. A buffered stream reports a failed write only
+// later, after errno has been overwritten; AtomicFile asks this for the system's reason.
+int probe_write_error(const std::string& path);
+
 // Shortest text that reads back to the same double ("%.17g" trimmed by std::to_chars).
 std::string format_double(double v);
 

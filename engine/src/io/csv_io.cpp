@@ -87,6 +87,16 @@ void sync_file(const std::string& path) {
   if (rc != 0) throw std::runtime_error(fmt::format("cannot flush {} to the disk: {}", path, std::strerror(err)));
 }
 
+int probe_write_error(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
+  if (fd < 0) return errno;
+  const char byte = 0;
+  int err = ::write(fd, &byte, 1) < 0 ? errno : 0;
+  if (err == 0 && ::fsync(fd) != 0) err = errno;
+  ::close(fd);
+  return err;
+}
+
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)), tmp_(unique_temp_name(path_)) {
   const auto parent = std::filesystem::path(path_).parent_path();
   std::error_code ec;
@@ -114,8 +124,11 @@ void AtomicFile::commit() {
   out_.close();
   std::error_code ec;
   if (!ok || !out_) {
+    // The stream failed at some earlier write; errno of that moment is gone: ask the file system.
+    const int why = err ? err : probe_write_error(tmp_);
     std::filesystem::remove(tmp_, ec);
-    throw std::runtime_error(fmt::format("writing {} failed: {}", path_, err ? std::strerror(err) : "write error"));
+    throw std::runtime_error(fmt::format("writing {} failed: {}", path_,
+                                         why ? std::strerror(why) : "write error (the system gave no reason)"));
   }
   try {
     sync_file(tmp_);
