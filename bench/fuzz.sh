@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Long libFuzzer runs of every reader harness (tests/fuzz), from the committed seed corpora:
 #   bench/fuzz.sh [RUNS] [JOBS] [TARGET ...]     (default 1000000 executions per target, 2 at a time)
+#   FUZZ_SECONDS=600 bench/fuzz.sh ...           (also stop each target after this many seconds)
 # Needs the fuzz preset built: cmake --preset fuzz && cmake --build --preset fuzz -j2
 # Writes bench/results/<machine>/fuzz.csv (one row per target: executions, seconds, executions per
 # second, peak memory, corpus growth, result) and the libFuzzer logs to build-fuzz/fuzz-long/. A
@@ -28,9 +29,9 @@ csv=$out/fuzz.csv
 run_one() {
   local t=$1 start end status execs rss seeds corpus secs rate result
   start=$(date +%s.%N)
-  LSAN_OPTIONS=suppressions=$root/tests/fuzz/lsan.supp ASAN_OPTIONS=detect_leaks=1 \
+  LSAN_OPTIONS=suppressions=$root/tests/lsan.supp ASAN_OPTIONS=detect_leaks=1 \
     "$root/tests/fuzz/run_fuzz.sh" "$build/tests/fuzz/fuzz_$t" "$root/tests/fuzz/corpus/$t" "$work/$t" \
-    -runs="$runs" > "$work/$t.log" 2>&1
+    -runs="$runs" ${FUZZ_SECONDS:+-max_total_time=$FUZZ_SECONDS} > "$work/$t.log" 2>&1
   status=$?
   end=$(date +%s.%N)
   execs=$(grep -m1 'stat::number_of_executed_units' "$work/$t.log" | awk '{print $2}')

@@ -20,7 +20,7 @@ foreach(t IN LISTS docksim_fuzz_targets)
   # corpus directory), fails on any crash, leak, sanitizer report or input slower than 1 s.
   add_test(NAME fuzz_${t}_smoke
     COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1
-      LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp
+      LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan.supp
       ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.sh $<TARGET_FILE:fuzz_${t}> ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${t}
       ${CMAKE_CURRENT_BINARY_DIR}/work/${t} -max_total_time=${DOCKSIM_FUZZ_SMOKE_SECONDS})
   set_tests_properties(fuzz_${t}_smoke PROPERTIES LABELS fuzz TIMEOUT 300)
@@ -32,7 +32,7 @@ foreach(t IN LISTS docksim_fuzz_targets)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/regression/${t})
     add_test(NAME fuzz_${t}_regression
       COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=1
-        LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp $<TARGET_FILE:fuzz_${t}> -runs=0 -timeout=5
+        LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan.supp $<TARGET_FILE:fuzz_${t}> -runs=0 -timeout=5
         ${CMAKE_CURRENT_SOURCE_DIR}/regression/${t})
     set_tests_properties(fuzz_${t}_regression PROPERTIES LABELS fuzz TIMEOUT 300)
   endif()
