@@ -17,12 +17,13 @@ foreach(t IN LISTS docksim_fuzz_targets)
   target_link_libraries(fuzz_${t} PRIVATE docksim_fuzz_input docksim)
   target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
   # The smoke run mutates a copy of the committed seeds (libFuzzer adds what it finds to the first
-  # corpus directory), fails on any crash, leak, sanitizer report or input slower than 1 s.
+  # corpus directory), fails on any crash, leak, sanitizer report or input slower than 1 s. A fixed
+  # -seed: CI repeats the same mutations (new finds are the long runs' job, bench/fuzz.sh).
   add_test(NAME fuzz_${t}_smoke
     COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1
       LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan.supp
       ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.sh $<TARGET_FILE:fuzz_${t}> ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${t}
-      ${CMAKE_CURRENT_BINARY_DIR}/work/${t} -max_total_time=${DOCKSIM_FUZZ_SMOKE_SECONDS})
+      ${CMAKE_CURRENT_BINARY_DIR}/work/${t} -max_total_time=${DOCKSIM_FUZZ_SMOKE_SECONDS} -seed=1)
   set_tests_properties(fuzz_${t}_smoke PROPERTIES LABELS fuzz TIMEOUT 300)
 endforeach()
 target_link_libraries(fuzz_npz PRIVATE docksim_rl)
