@@ -306,6 +306,14 @@ TEST(MeshErrors, MalformedPlyHeadersAreRefusedBeforeAssimp) {
       "index.ply", "ply\nformat ascii 1.0\nelement vertex 3\n" + vertices +
                        "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n"
                        "4 0 1 2 7\n");
+  // A face without indices: an assertion (abort) in assimp's triangulation
+  // (tests/fuzz/regression/mesh/ply-face-without-indices.bin).
+  const std::string empty_face = dir.write(
+      "empty_face.ply", "ply\nformat ascii 1.0\nelement vertex 3\n" + vertices +
+                            "element face 2\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n"
+                            "3 0 1 2\n0\n");
+  EXPECT_NE(error_of(def_for(empty_face)).find("': face 1 of mesh 0 has no vertex indices (expected 3 or more per face)"),
+            std::string::npos) << error_of(def_for(empty_face));
   EXPECT_EQ(error_of(def_for(index)),
             "scenario.yaml:12:3: station.mesh: mesh file '" + index +
                 "': face 0 of mesh 0 refers to vertex 7 (got an index out of range, expected < 3, the mesh's vertex "

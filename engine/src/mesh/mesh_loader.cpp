@@ -215,8 +215,11 @@ TriangleMesh load_mesh(const MeshDef& def) {
     const aiMesh* mesh = scene->mMeshes[m];
     for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
       const aiFace& face = mesh->mFaces[f];
-      if (face.mNumIndices > 0 && face.mIndices == nullptr)
-        throw fail(file + ": face " + std::to_string(f) + " of mesh " + std::to_string(m) + " has no vertex indices");
+      // A face without indices (a PLY face list cut short) trips an assertion, an abort, in
+      // assimp's triangulation (tests/fuzz/regression/mesh/ply-face-without-indices.bin).
+      if (face.mNumIndices == 0 || face.mIndices == nullptr)
+        throw fail(file + ": face " + std::to_string(f) + " of mesh " + std::to_string(m) +
+                   " has no vertex indices (expected 3 or more per face)");
       for (unsigned k = 0; k < face.mNumIndices; ++k) {
         if (face.mIndices[k] >= mesh->mNumVertices) {
           throw fail(file + ": face " + std::to_string(f) + " of mesh " + std::to_string(m) + " refers to vertex " +
