@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Long libFuzzer runs of every reader harness (tests/fuzz), from the committed seed corpora:
+# Long libFuzzer runs of every reader harness (tests/fuzz), from their seeds (tests/fuzz/run_fuzz.sh):
 #   bench/fuzz.sh [RUNS] [JOBS] [TARGET ...]     (default 1000000 executions per target, 2 at a time)
 #   FUZZ_SECONDS=600 bench/fuzz.sh ...           (also stop each target after this many seconds)
 # Needs the fuzz preset built: cmake --preset fuzz && cmake --build --preset fuzz -j2
@@ -30,13 +30,13 @@ run_one() {
   local t=$1 start end status execs rss seeds corpus secs rate result
   start=$(date +%s.%N)
   LSAN_OPTIONS=suppressions=$root/tests/lsan.supp ASAN_OPTIONS=detect_leaks=1 \
-    "$root/tests/fuzz/run_fuzz.sh" "$build/tests/fuzz/fuzz_$t" "$root/tests/fuzz/corpus/$t" "$work/$t" \
+    "$root/tests/fuzz/run_fuzz.sh" "$build/tests/fuzz/fuzz_$t" "$t" "$work/$t" \
     -runs="$runs" ${FUZZ_SECONDS:+-max_total_time=$FUZZ_SECONDS} > "$work/$t.log" 2>&1
   status=$?
   end=$(date +%s.%N)
   execs=$(grep -m1 'stat::number_of_executed_units' "$work/$t.log" | awk '{print $2}')
   rss=$(grep -m1 'stat::peak_rss_mb' "$work/$t.log" | awk '{print $2}')
-  seeds=$(ls "$root/tests/fuzz/corpus/$t" | wc -l)
+  seeds=$(wc -l < "$work/$t/seeds.txt")
   corpus=$(ls "$work/$t/corpus" | wc -l)
   secs=$(awk -v a="$start" -v b="$end" 'BEGIN { printf "%.1f", b - a }')
   rate=$(awk -v n="${execs:-0}" -v s="$secs" 'BEGIN { printf "%.1f", n / s }')

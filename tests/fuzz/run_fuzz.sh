@@ -1,13 +1,28 @@
 #!/usr/bin/env bash
-# Runs one libFuzzer harness from a copy of its committed seed corpus:
-#   run_fuzz.sh FUZZER SEED_DIR WORK_DIR [libFuzzer options...]
-# WORK_DIR/corpus gets the seeds and what the run adds; a crash, leak, timeout or slow input is
-# written to WORK_DIR/artifacts/ and the exit status is non-zero.
+# Runs one libFuzzer harness from a copy of its seeds:
+#   run_fuzz.sh FUZZER TARGET WORK_DIR [libFuzzer options...]
+# The seeds are the shipped files of that kind, read where they live (scenarios/, sweeps/,
+# assets/), plus what only the harness needs in corpus/<TARGET>/ (mesh files with their format
+# byte, tiny policies and a checkpoint, a two-column actions file). WORK_DIR/corpus gets the seeds
+# and what the run adds (WORK_DIR/seeds.txt lists the seeds); a crash, leak, timeout or slow input
+# is written to WORK_DIR/artifacts/ and the exit status is non-zero.
 set -euo pipefail
-fuzzer=$1 seeds=$2 work=$3
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/../.." && pwd)
+fuzzer=$1 target=$2 work=$3
 shift 3
+case $target in
+  scenario) seeds=("$root"/scenarios/*.yaml) ;;
+  vehicle)  seeds=("$root"/assets/vehicles/*.yaml "$root"/results/robustness/scenarios/deepleng-coeffs-plus20.yaml) ;;
+  mesh)     seeds=("$here"/corpus/mesh/*) ;;
+  actions)  seeds=("$root"/assets/actions/*.csv "$here"/corpus/actions/*) ;;
+  npz)      seeds=("$here"/corpus/npz/*) ;;
+  sweep)    seeds=("$root"/sweeps/*.yaml) ;;
+  *) echo "run_fuzz.sh: unknown target '$target' (expected scenario, vehicle, mesh, actions, npz or sweep)" >&2; exit 2 ;;
+esac
 rm -rf "$work"
 mkdir -p "$work/corpus" "$work/artifacts"
-cp "$seeds"/* "$work/corpus/"
+cp "${seeds[@]}" "$work/corpus/"
+printf '%s\n' "${seeds[@]}" > "$work/seeds.txt"
 exec "$fuzzer" "$work/corpus" -artifact_prefix="$work/artifacts/" -timeout=1 -rss_limit_mb=2048 \
   -max_len=65536 -print_final_stats=1 "$@"

@@ -70,22 +70,18 @@ int run_simulate(const SimulateOptions& o) {
     const StationFrame f = station_frame(scenario->station);
     eta0 << f.to_world(sp.p_S), euler_from_quat(Quat(f.R_WS * quat_from_euler(0, 0, sp.yaw_S).toRotationMatrix()));
   }
-  if (scenario) {  // a hull started inside the station's walls would be pushed through them (hull_placement.h)
+  {  // a start pose in free water: not inside the station's walls (a hull started there would be
+     // pushed through them, hull_placement.h), not out of the water (free_surface.h)
     const bool planar = sim.mode == Mode::kPlanar;
     const Quat q = quat_from_euler(planar ? 0.0 : eta0(3), planar ? 0.0 : eta0(4), eta0(5));
-    if (HullPlacement(*scenario).overlaps_station(eta0.head<3>(), q))
-      throw std::invalid_argument(fmt::format(
-          "--start: the pose ({:g}, {:g}, {:g}) m, ({:g}, {:g}, {:g}) rad puts the vehicle's hull into the station's walls "
-          "(expected a pose in free water)", eta0(0), eta0(1), eta0(2), eta0(3), eta0(4), eta0(5)));
-  }
-  {  // docksim models a fully submerged hull (free_surface.h)
-    const bool planar = sim.mode == Mode::kPlanar;
-    const Quat q = quat_from_euler(planar ? 0.0 : eta0(3), planar ? 0.0 : eta0(4), eta0(5));
+    const std::string pose = fmt::format("--start: the pose ({:g}, {:g}, {:g}) m, ({:g}, {:g}, {:g}) rad puts ", eta0(0),
+                                         eta0(1), eta0(2), eta0(3), eta0(4), eta0(5));
+    if (scenario && HullPlacement(*scenario).overlaps_station(eta0.head<3>(), q))
+      throw std::invalid_argument(pose + "the vehicle's hull into the station's walls (expected a pose in free water)");
     if (hull_breaks_surface(model->vehicle.hull, eta0.head<3>(), q))
-      throw std::invalid_argument(fmt::format(
-          "--start: the pose ({:g}, {:g}, {:g}) m, ({:g}, {:g}, {:g}) rad puts part of the vehicle's hull out of the water "
-          "(its top at depth {:.3g} m; expected the whole hull below the surface, z > 0 down)", eta0(0), eta0(1), eta0(2),
-          eta0(3), eta0(4), eta0(5), hull_top_z(model->vehicle.hull, eta0.head<3>(), q)));
+      throw std::invalid_argument(pose + fmt::format("part of the vehicle's hull out of the water (its top at depth "
+                                                     "{:.3g} m; expected the whole hull below the surface, z > 0 down)",
+                                                     hull_top_z(model->vehicle.hull, eta0.head<3>(), q)));
   }
   State s = simulator.initial_state(eta0, nu0, o.seed);
 

@@ -137,11 +137,11 @@ StepResult DockingEnv::reset_to(const Vec3& p_S, double yaw_S, std::uint64_t cur
   // Built on the first given start (its own copy of the station's triangles): reset() never needs it.
   if (!placement_) placement_ = std::make_unique<HullPlacement>(*scenario_);
   const Quat q_WB(frame_.R_WS * quat_from_euler(0, 0, yaw_S).toRotationMatrix());
-  if (placement_->overlaps_station(frame_.to_world(p_S), q_WB))
+  const Vec3 p_W = frame_.to_world(p_S);
+  if (placement_->overlaps_station(p_W, q_WB))
     throw std::invalid_argument(fmt::format("the start ({:g}, {:g}, {:g}) m, yaw {:g} rad in the station frame puts the "
                                             "vehicle's hull into the station's walls (expected a pose in free water)",
                                             p_S.x(), p_S.y(), p_S.z(), yaw_S));
-  const Vec3 p_W = frame_.to_world(p_S);
   if (hull_breaks_surface(model_->vehicle.hull, p_W, q_WB))
     throw std::invalid_argument(fmt::format("the start ({:g}, {:g}, {:g}) m in the station frame puts part of the "
                                             "vehicle's hull out of the water (its top at world depth {:.3g} m; expected "
