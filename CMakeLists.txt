@@ -6,6 +6,7 @@ option(DOCKSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(DOCKSIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
 # libFuzzer harnesses for the readers (tests/fuzz): clang only, with the `fuzz` preset's flags.
 option(DOCKSIM_FUZZ "Build the libFuzzer harnesses (tests/fuzz; needs clang and -fsanitize=fuzzer-no-link)" OFF)
+option(DOCKSIM_TSAN_TESTS "Build docksim_tsan_tests: the threaded code's tests in one program, for ThreadSanitizer (cmake --preset tsan)" OFF)
 if(DOCKSIM_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "DOCKSIM_FUZZ needs clang (Debian: clang-14 and libclang-rt-14-dev; cmake --preset fuzz), "
                       "not ${CMAKE_CXX_COMPILER_ID}")

@@ -85,3 +85,15 @@ add_subdirectory(render)
 add_subdirectory(sensing)
 add_subdirectory(agents)
 add_subdirectory(sweep)
+
+# ThreadSanitizer (cmake --preset tsan; .ci/run): the tests of the code that runs on threads —
+# the thread pool, the vector environment on 1–3 threads (docking environments stepped side by
+# side), training on two threads (TD3's and SAC's twin critics, PPO's environments) — in one
+# program, so the preset builds the engine and agents once more and nothing else. Label tsan.
+if(DOCKSIM_TSAN_TESTS)
+  add_executable(docksim_tsan_tests test_thread_pool.cpp test_vec_env.cpp agents/test_rl_resume.cpp)
+  target_compile_definitions(docksim_tsan_tests PRIVATE DOCKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(docksim_tsan_tests PRIVATE docksim docksim_rl GTest::gtest_main)
+  gtest_discover_tests(docksim_tsan_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "ThreadPool.*:VecEnv.*:RlThreads.*"
+                       PROPERTIES LABELS tsan TIMEOUT 900)
+endif()
