@@ -169,3 +169,25 @@ TEST_F(OutputDir, ADirectoryLockRefusesASecondWriter) {
 }
 
 }  // namespace
+
+// check_can_create: a writable place passes and keeps nothing of its probe; a path below a file
+// names that file; an unwritable place names the system's reason (permissions are tested as a
+// user in tests/cli/test_outputs_cli.sh: root ignores them).
+TEST_F(OutputDir, CanCreateProbesTheNearestExistingDirectory) {
+  auto message = [](const std::string& path) {
+    try {
+      check_can_create(path, "--out");
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(message((root_ / "new" / "deeper" / "run").string()), "");
+  EXPECT_EQ(message((root_ / "file.csv").string()), "");
+  EXPECT_TRUE(fs::is_empty(root_)) << "the probe or a directory was left behind";
+  std::ofstream(root_ / "plain") << "x";
+  EXPECT_EQ(message((root_ / "plain" / "run").string()),
+            "--out " + (root_ / "plain" / "run").string() + ": cannot create it: " + (root_ / "plain").string() +
+                " is not a directory");
+  EXPECT_EQ(message("/proc/docksim-out"), "--out /proc/docksim-out: cannot write in /proc: No such file or directory");
+}

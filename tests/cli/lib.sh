@@ -1,6 +1,6 @@
 # Shared by the CLI test scripts (source it after `set -u`; $1 of the script is the repo root):
 # sets root, bin (the docksim binary from $DOCKSIM) and tmp (removed at exit), and the helpers
-# check, expect_error and finish.
+# check, expect_error, expect_status and finish.
 root=$1
 bin=${DOCKSIM:?set DOCKSIM to the docksim binary}
 tmp=$(mktemp -d)
@@ -11,11 +11,13 @@ check() {  # check NAME CONDITION-EXIT-CODE
   if [ "$2" = 0 ]; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: $1"; fi
 }
 # expect_error NAME EXPECTED_TEXT CMD...: exit status 2 and the text on stderr
-expect_error() {
-  local name=$1 text=$2; shift 2
+expect_error() { expect_status 2 "$@"; }
+# expect_status STATUS NAME EXPECTED_TEXT CMD...: that exit status and the text on stderr
+expect_status() {
+  local want=$1 name=$2 text=$3; shift 3
   "$@" > "$tmp/out.txt" 2> "$tmp/err.txt"
   local rc=$?
-  if [ $rc -ne 2 ]; then echo "FAIL: $name: exit status $rc, expected 2"; cat "$tmp/err.txt"; fail=$((fail + 1)); return; fi
+  if [ $rc -ne "$want" ]; then echo "FAIL: $name: exit status $rc, expected $want"; cat "$tmp/err.txt"; fail=$((fail + 1)); return; fi
   if ! grep -qF -- "$text" "$tmp/err.txt"; then
     echo "FAIL: $name: stderr lacks '$text':"; cat "$tmp/err.txt"; fail=$((fail + 1)); return
   fi

@@ -110,4 +110,47 @@ expect_error "eval without its scenario" "is not found (from the policy's direct
 # the shipped policy (recorded before relative_to_policy) still finds scenarios/paper-2d.yaml
 (cd / && "$bin" eval "$root/assets/policies/paper-2d-ppo.npz" --protocol full --episodes 1 --out "$tmp/ev4" > /dev/null 2> "$tmp/err.txt")
 check "eval of the shipped policy from / $(cat "$tmp/err.txt")" $?
+expect_error "eval --episodes with the paper protocol" "--episodes: the paper protocol always runs 2 runs x 5 episodes" \
+  "$bin" eval "$root/assets/policies/paper-2d-ppo.npz" --scenario "$scen" --episodes 2
+
+# --- a place docksim may not write (a read-only directory): exit status 1 naming the path and the
+# system's reason, before any work (no episode run, no table printed), nothing left in it. Root
+# ignores permissions, so as root docksim runs as the user nobody (setpriv, util-linux).
+ro="$tmp/readonly"
+mkdir -p "$ro"
+"$bin" run "$scen" --episodes 1 --out "$tmp/ro_src" > /dev/null 2>&1
+cp -r "$tmp/ro_src" "$ro/run"  # a run directory, made read-only below
+chmod 755 "$tmp"; chmod -R a+rX,a-w "$ro"
+find "$ro" | sort > "$tmp/ro_before.txt"
+as_user=()
+[ "$(id -u)" = 0 ] && as_user=(setpriv --reuid=65534 --regid=65534 --clear-groups)
+if [ "$(id -u)" = 0 ] && ! command -v setpriv > /dev/null; then
+  echo "SKIP: read-only directory tests (root without setpriv)"
+else
+  acts=$(ls "$root"/assets/actions/*.csv | head -1)
+  expect_status 1 "run into a read-only directory" "--out $ro/o: cannot write in $ro: Permission denied" \
+    "${as_user[@]}" "$bin" run "$scen" --episodes 3 --out "$ro/o"
+  check "run: no episode ran before the refusal" "$(! grep -q "episode" "$tmp/out.txt"; echo $?)"
+  expect_status 1 "eval --out into a read-only directory" "--out $ro/ev/eval_full.json: cannot write in $ro: Permission denied" \
+    "${as_user[@]}" "$bin" eval "$root/assets/policies/paper-2d-ppo.npz" --scenario "$scen" --protocol full \
+    --episodes 3 --out "$ro/ev"
+  check "eval: nothing evaluated before the refusal" "$(! grep -q "docksim eval" "$tmp/out.txt"; echo $?)"
+  expect_status 1 "simulate --out into a read-only directory" "--out $ro/t.csv: cannot write in $ro: Permission denied" \
+    "${as_user[@]}" "$bin" simulate "$scen" --actions "$acts" --out "$ro/t.csv"
+  expect_status 1 "render --out into a read-only directory" "--out $ro/r.png: cannot write in $ro: Permission denied" \
+    "${as_user[@]}" "$bin" render "$scen" --out "$ro/r.png"
+  expect_status 1 "map --out into a read-only directory" "--out $ro/m.bt: cannot write in $ro: Permission denied" \
+    "${as_user[@]}" "$bin" map "$root/scenarios/sonar-2d.yaml" --out "$ro/m.bt"
+  expect_status 1 "train --out into a read-only directory" "--out $ro/tr: cannot create it: Permission denied" \
+    "${as_user[@]}" "$bin" train "$scen" --algo ppo --steps 256 --out "$ro/tr"
+  expect_status 1 "report into a read-only run directory" "$ro/run/report.md: cannot write in $ro/run: Permission denied" \
+    "${as_user[@]}" "$bin" report "$ro/run" --scenario "$scen"
+  expect_status 1 "a new directory below a read-only one" "--out $ro/a/b/c: cannot write in $ro: Permission denied" \
+    "${as_user[@]}" "$bin" run "$scen" --episodes 1 --out "$ro/a/b/c"
+  check "nothing was left in the read-only directories" "$(find "$ro" | sort | cmp -s - "$tmp/ro_before.txt"; echo $?)"
+  expect_status 1 "--out below a file" "--out $tmp/ro_src/summary.json/x: cannot create it: $tmp/ro_src/summary.json is not a directory" \
+    "$bin" run "$scen" --episodes 1 --out "$tmp/ro_src/summary.json/x"
+fi
+chmod -R u+w "$ro"
+
 finish "output CLI tests"

@@ -13,6 +13,7 @@
 #include <sstream>
 #include <utility>
 
+#include <sys/wait.h>
 #include <unistd.h>
 
 namespace docksim {
@@ -235,12 +236,24 @@ TEST(MeshErrors, MissingFileAndDirectory) {
 }
 
 TEST(MeshErrors, UnreadableFile) {
-  if (::geteuid() == 0) GTEST_SKIP() << "root reads files without read permission";
   const TempDir dir;
   const std::string locked = dir.write("locked.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
   fs::permissions(locked, fs::perms::none);
-  EXPECT_EQ(error_of(def_for(locked)), "scenario.yaml:12:3: station.mesh: mesh file '" + locked +
-                                           "' cannot be opened for reading");
+  const std::string expected = "scenario.yaml:12:3: station.mesh: mesh file '" + locked + "' cannot be opened for reading";
+  if (::geteuid() != 0) {
+    EXPECT_EQ(error_of(def_for(locked)), expected);
+    return;
+  }
+  // Root reads files without read permission: the load runs in a child turned into the user nobody.
+  const pid_t child = ::fork();
+  if (child == 0) {
+    if (::setgid(65534) != 0 || ::setuid(65534) != 0) _exit(3);
+    _exit(error_of(def_for(locked)) == expected ? 0 : 1);
+  }
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0) << (WEXITSTATUS(status) == 3 ? "cannot become nobody" : "another message");
 }
 
 // A file beyond the size limit is refused before assimp reads it (a sparse 300 MiB file: instant

@@ -149,7 +149,12 @@ TEST(SensingErrors, BinaryFiles) {
   }
   std::remove(garbage.c_str());
   const OccupancyMap map(good_scene());
-  EXPECT_THROW(map.write_bt("/nonexistent-dir/map.bt"), std::runtime_error);
+  try {
+    map.write_bt("/nonexistent-dir/map.bt");
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), "/nonexistent-dir/map.bt: cannot create the OctoMap file: No such file or directory");
+  }
 }
 
 TEST(SensingErrors, SonarDefinition) {

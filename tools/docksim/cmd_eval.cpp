@@ -21,6 +21,7 @@
 #include "commands.h"
 #include "docksim/csv_io.h"
 #include "docksim/error.h"
+#include "docksim/output_dir.h"
 #include "docksim/scenario.h"
 #include "episode_json.h"
 #include "eval_stats.h"
@@ -40,6 +41,7 @@ struct EvalOptions {
   std::vector<std::string> inputs;
   std::string scenario, protocol = "paper", out;
   int episodes = 100;
+  bool episodes_given = false;  // --episodes on the command line (the paper protocol has its own)
   std::optional<std::uint64_t> seed;
   int bootstrap = 10000;
   std::string which = "last";  // policy.npz or policy_best.npz of run directories
@@ -129,6 +131,10 @@ int eval(const EvalOptions& o) {
   if (o.protocol != "paper" && o.protocol != "full")
     throw std::invalid_argument(fmt::format("--protocol must be paper or full (got '{}')", o.protocol));
   if (o.episodes < 1) throw std::invalid_argument("--episodes must be >= 1");
+  if (o.episodes_given && o.protocol == "paper")
+    throw std::invalid_argument(fmt::format("--episodes: the paper protocol always runs 2 runs x 5 episodes (got "
+                                            "--episodes {}); give --protocol full for {} episodes", o.episodes,
+                                            o.episodes));
   if (o.which != "last" && o.which != "best")
     throw std::invalid_argument(fmt::format("--policy must be last or best (got '{}')", o.which));
   const std::string file = o.which == "best" ? "policy_best.npz" : "policy.npz";
@@ -160,6 +166,9 @@ int eval(const EvalOptions& o) {
         if (const fs::path f = fs::path(d) / (stem + ext); !o.force && fs::exists(f))
           throw std::invalid_argument(fmt::format("{}: an earlier evaluation's output: give --force to replace it{}",
                                                   f.string(), o.out.empty() ? "" : ", or choose another --out"));
+    for (const auto& d : dirs)  // a read-only place fails before the episodes, not after them
+      check_can_create((fs::path(d) / (stem + ".json")).string(),
+                       write_group && d == out && !o.out.empty() ? "--out" : "");
   }
   const int runs = o.protocol == "paper" ? 2 : 1, per_run = o.protocol == "paper" ? 5 : o.episodes;
   const std::string protocol = o.protocol == "paper" ? "paper (2 runs x 5 episodes, deterministic policy)"
@@ -237,7 +246,8 @@ Action add_eval(CLI::App& app) {
       ->required();
   app.add_option("--scenario", o->scenario, "Scenario (default: the one recorded in the first policy)");
   app.add_option("--protocol", o->protocol, "paper (2 runs x 5 episodes) or full (--episodes)")->capture_default_str();
-  app.add_option("--episodes", o->episodes, "Episodes of the full protocol")->capture_default_str();
+  auto* episodes = app.add_option("--episodes", o->episodes, "Episodes of the full protocol (refused with the paper protocol)")
+                       ->capture_default_str();
   app.add_option("--seed", o->seed, "Seed of the episodes (default: the scenario's seed) and of the bootstrap");
   app.add_option("--bootstrap", o->bootstrap, "Bootstrap resamples for the confidence intervals")->capture_default_str();
   app.add_option("--out", o->out, "Directory for the aggregate eval.json / eval.md");
@@ -245,7 +255,10 @@ Action add_eval(CLI::App& app) {
                  "Of a run directory: last (policy.npz) or best (policy_best.npz, the best periodic evaluation; "
                  "outputs eval*_best.*)")->capture_default_str();
   app.add_flag("--force", o->force, "Replace the eval*.json / eval*.md an earlier evaluation left (else refused)");
-  return [o] { return eval(*o); };
+  return [o, episodes] {
+    o->episodes_given = episodes->count() > 0;
+    return eval(*o);
+  };
 }
 
 }  // namespace docksim::cli

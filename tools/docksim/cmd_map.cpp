@@ -14,6 +14,7 @@
 
 #include "commands.h"
 #include "docksim/occupancy_map.h"
+#include "docksim/output_dir.h"
 #include "docksim/scenario.h"
 
 namespace docksim::cli {
@@ -64,6 +65,7 @@ int map(const MapOptions& o) {
   const fs::path dir = out.parent_path().empty() ? fs::path(".") : out.parent_path();
   if (!fs::is_directory(dir))
     throw std::invalid_argument(fmt::format("--out: directory '{}' does not exist", dir.string()));
+  check_can_create(o.out, "--out");  // a read-only place fails before the map is built
   if (o.frame != "enu" && o.frame != "ned")
     throw std::invalid_argument(fmt::format("--frame must be enu or ned (got '{}')", o.frame));
   const MapFileFrame frame = o.frame == "enu" ? MapFileFrame::kEnu : MapFileFrame::kNed;

@@ -12,6 +12,7 @@
 #include "commands.h"
 #include "docksim/error.h"
 #include "docksim/figure_video.h"
+#include "docksim/output_dir.h"
 #include "docksim/scene_builder.h"
 
 namespace docksim::cli {
@@ -119,6 +120,7 @@ int render_command(const RenderOptions& o) {
   if (o.animate && *kind == CameraDef::Kind::kChase && o.no_vehicle)
     throw std::invalid_argument("--camera chase follows the vehicle: drop --no-vehicle");
 
+  check_can_create(o.out, "--out");  // a read-only place fails before the frames are drawn
   const std::filesystem::path out(o.out);
   if (o.animate) {
     FigureVideoOptions vo;

@@ -211,6 +211,9 @@ int report_command(const ReportOptions& o) {
     if (!rel.empty() && rel.rfind("..", 0) != 0)
       throw std::invalid_argument(fmt::format("--out {}: holds the run directory {}: choose another --out", o.out, o.run));
     check_output_dir(o.out, {}, o.force);
+    check_can_create(o.out, "--out");
+  } else {
+    check_can_create((fs::path(o.run) / "report.md").string(), "");
   }
   // What the directory holds: episodes (run/eval), a summary, training logs.
   std::optional<RunListing> run;

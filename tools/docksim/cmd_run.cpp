@@ -75,6 +75,7 @@ int run(const RunOptions& o) {
   // episodes never mix with these (output_dir.h).
   const std::string out_dir = o.out.empty() ? scenario->outputs.dir : o.out;
   check_output_dir(out_dir, {}, o.force);  // "--out DIR: ..." (DIR the scenario's outputs.dir by default)
+  check_can_create(out_dir, "--out");       // a read-only place fails here, not after the episodes
   StagedDir staged(out_dir);
   RunWriter writer(staged.path());
   std::vector<agents::EpisodeRecord> records;

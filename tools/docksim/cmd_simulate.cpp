@@ -10,6 +10,7 @@
 #include "docksim/env.h"
 #include "docksim/hull_placement.h"
 #include "docksim/kinematics.h"
+#include "docksim/output_dir.h"
 #include "docksim/scenario.h"
 #include "docksim/error.h"
 #include "docksim/free_surface.h"
@@ -85,6 +86,7 @@ int run_simulate(const SimulateOptions& o) {
   }
   State s = simulator.initial_state(eta0, nu0, o.seed);
 
+  check_can_create(o.out, "--out");
   AtomicFile file(o.out);
   write_csv_header(file.out(), trajectory_columns(model->vehicle));
   write_trajectory_values(file.out(), s);

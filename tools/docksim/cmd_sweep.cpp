@@ -19,6 +19,7 @@
 #include "commands.h"
 #include "data_dir.h"
 #include "docksim/error.h"
+#include "docksim/output_dir.h"
 #include "mpi/mpi_launch.h"
 #include "mpi_support.h"
 #include "subprocess.h"
@@ -133,6 +134,8 @@ int sweep_main(const SweepOptions& o) {
     std::printf("\n");
     return 0;
   }
+  // A read-only place fails here, not in every cell (the directory may not exist yet).
+  check_can_create((fs::path(ctx.out) / "aggregate.json").string(), "--out");
   if (o.aggregate) {
     print_aggregate(aggregate(ctx));
     return 0;

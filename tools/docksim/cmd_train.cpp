@@ -124,6 +124,7 @@ int train(const TrainOptions& o) {
   // --resume while the first still runs) is refused here, before anything is written or cleared.
   std::optional<DirLock> dir_lock;
   if (rank0) dir_lock.emplace(run_dir(), "--out");
+  if (rank0) check_can_create((std::filesystem::path(run_dir()) / "config.yaml").string(), "--out");  // read-only?
   if (o.force && rank0) clear_output_dir(run_dir(), dir_rules);
   nn::tune_allocator();
   agents::TrainOptions t;

@@ -33,6 +33,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -105,9 +106,13 @@ class OccupancyMap {
   // Reads an OctoMap binary file (.bt). Throws LoadError (file = path) if it cannot.
   static OccupancyMap read_bt(const std::string& path);
   // Writes the map as an OctoMap binary file (.bt; octovis and other OctoMap tools open it), in
-  // the world's NED axes or turned into ENU (MapFileFrame). Throws std::runtime_error if the
-  // file cannot be written. read_bt reads a file as it is (an ENU file stays ENU).
+  // the world's NED axes or turned into ENU (MapFileFrame). Atomic: written to a temporary beside
+  // `path` (temp_files.h), synced and renamed into place, so `path` is whole or untouched. Throws
+  // std::runtime_error with the path and the system's reason if it cannot be written. read_bt
+  // reads a file as it is (an ENU file stays ENU).
   void write_bt(const std::string& path, MapFileFrame frame = MapFileFrame::kNed) const;
+  // The same bytes to a stream (false if OctoMap's writer or the stream failed).
+  bool write_bt(std::ostream& out, MapFileFrame frame = MapFileFrame::kNed) const;
 
   double resolution() const;   // [m]
   const MapStats& stats() const;

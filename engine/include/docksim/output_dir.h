@@ -60,6 +60,15 @@ class StagedDir {
   bool committed_ = false;
 };
 
+// Throws std::runtime_error (exit status 1) naming `option` (if any), `path` and the system's reason when
+// `path` (a file or directory docksim will create or replace) cannot be made: the nearest
+// existing directory above it refuses a new entry (read-only file system, permissions, a full
+// inode table, ...) or something above it is not a directory. It creates a uniquely named probe
+// file there and removes it at once. Commands call it before any work, so that an evaluation,
+// render or run of an hour does not fail only when it writes its results. Exists-and-is-a-
+// directory checks for a file output are the caller's (they are exit status 2: bad input).
+void check_can_create(const std::string& path, const std::string& option);
+
 // One writer per directory: an exclusive lock on the directory itself (flock on its descriptor,
 // opened close-on-exec), held until destruction; the kernel drops it when the process dies, so a
 // killed writer never leaves a stale lock and there is no lock file to clean up. Creates `dir`

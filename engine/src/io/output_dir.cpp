@@ -122,10 +122,31 @@ void StagedDir::commit() {
                                                ec.message()));
 }
 
+void check_can_create(const std::string& path, const std::string& option) {
+  const std::string what = option.empty() ? path : option + " " + path;
+  const fs::path target = fs::absolute(fs::path(path)).lexically_normal();
+  fs::path dir = target.has_filename() ? target.parent_path() : target.parent_path().parent_path();
+  std::error_code ec;
+  while (!fs::exists(dir, ec) && dir.has_relative_path()) dir = dir.parent_path();  // a symlink is followed
+  if (!fs::is_directory(dir, ec))
+    throw std::runtime_error(fmt::format("{}: cannot create it: {} is not a directory", what, dir.string()));
+  const std::string probe = unique_temp_name((dir / ".docksim-write-probe").string());
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
+  const int err = errno;
+  if (fd >= 0) {
+    ::close(fd);
+    ::unlink(probe.c_str());
+  }
+  forget_temp(probe);
+  if (fd < 0)
+    throw std::runtime_error(
+        fmt::format("{}: cannot write in {}: {}", what, dir.string(), std::strerror(err)));
+}
+
 DirLock::DirLock(const std::string& dir, const std::string& option) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
-  if (ec) throw std::runtime_error(fmt::format("cannot create {}: {}", dir, ec.message()));
+  if (ec) throw std::runtime_error(fmt::format("{} {}: cannot create it: {}", option, dir, ec.message()));
   fd_ = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (fd_ < 0) throw std::runtime_error(fmt::format("cannot open {}: {}", dir, std::strerror(errno)));
   if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {

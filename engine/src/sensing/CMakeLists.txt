@@ -16,4 +16,4 @@ add_library(docksim_sensing STATIC
   sonar_rays.cpp
 )
 target_include_directories(docksim_sensing PRIVATE ${OCTOMAP_INCLUDE_DIRS})
-target_link_libraries(docksim_sensing PUBLIC docksim PRIVATE ${OCTOMAP_LIBRARIES})
+target_link_libraries(docksim_sensing PUBLIC docksim PRIVATE ${OCTOMAP_LIBRARIES} fmt::fmt)

@@ -1,8 +1,18 @@
 // Building, reading and writing occupancy maps (OctoMap; see map_octree.h).
 #include "docksim/occupancy_map.h"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "docksim/temp_files.h"
 
 #include "map_octree.h"
 #include "map_scene_def.h"
@@ -119,16 +129,39 @@ void to_enu(const MapOcTree& ned, MapOcTree& enu) {
 
 }  // namespace
 
-void OccupancyMap::write_bt(const std::string& path, MapFileFrame frame) const {
+bool OccupancyMap::write_bt(std::ostream& out, MapFileFrame frame) const {
   if (frame == MapFileFrame::kEnu) {
     MapOcTree enu(impl_->tree.getResolution());
     to_enu(impl_->tree, enu);
-    if (!enu.writeBinaryConst(path)) throw std::runtime_error(path + ": cannot write the OctoMap binary file");
-    return;
+    return enu.writeBinaryConst(out) && out.flush();
   }
-  if (!impl_->tree.writeBinaryConst(path)) {
-    throw std::runtime_error(path + ": cannot write the OctoMap binary file");
+  return impl_->tree.writeBinaryConst(out) && out.flush();
+}
+
+void OccupancyMap::write_bt(const std::string& path, MapFileFrame frame) const {
+  const std::string tmp = unique_temp_name(path);
+  auto fail = [&](const std::string& what, int err) {
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);
+    forget_temp(tmp);
+    throw std::runtime_error(fmt::format("{}: {}: {}", path, what, err ? std::strerror(err) : "write error"));
+  };
+  {
+    std::ofstream f(tmp, std::ios::binary);
+    if (!f) fail("cannot create the OctoMap file", errno);
+    errno = 0;
+    if (!write_bt(f, frame)) fail("cannot write the OctoMap file", errno);
   }
+  const int fd = ::open(tmp.c_str(), O_RDONLY | O_CLOEXEC);  // its data on disk before the rename
+  if (fd < 0 || ::fsync(fd) != 0) {
+    const int err = errno;
+    if (fd >= 0) ::close(fd);
+    fail("cannot sync the OctoMap file", err);
+  }
+  ::close(fd);
+  std::error_code ec;
+  rename_temp(tmp, path, ec);
+  if (ec) fail("cannot rename the OctoMap file into place", ec.value());
 }
 
 double OccupancyMap::resolution() const { return impl_->stats.resolution; }
