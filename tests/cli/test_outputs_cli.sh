@@ -126,6 +126,8 @@ as_user=()
 [ "$(id -u)" = 0 ] && as_user=(setpriv --reuid=65534 --regid=65534 --clear-groups)
 if [ "$(id -u)" = 0 ] && ! command -v setpriv > /dev/null; then
   echo "SKIP: read-only directory tests (root without setpriv)"
+elif ! "${as_user[@]}" "$bin" validate "$scen" > /dev/null 2>&1; then
+  echo "SKIP: read-only directory tests (the user nobody cannot run $bin on $scen: a checkout below a private directory)"
 else
   acts=$(ls "$root"/assets/actions/*.csv | head -1)
   expect_status 1 "run into a read-only directory" "--out $ro/o: cannot write in $ro: Permission denied" \
