@@ -76,3 +76,76 @@ TEST(HullPlacement, ResetToRefusesAStartIntoTheWalls) {
   EXPECT_NO_THROW(env.reset_to(Vec3(-6, 0, 0), 0.0));
   EXPECT_NO_THROW(env.reset_to(Vec3(-1.40, 0, 0), 0.0));  // docked, nose 5 cm short of the back plate
 }
+
+// The map's solids (sonar-2d: a pile, a moored box, a flat seabed at 6 m) are tested like the
+// station: a start in the pile or the seabed is refused, and a random spawn that lands in one
+// is drawn again.
+namespace {
+std::shared_ptr<const ScenarioDef> sonar2d() {
+  return std::make_shared<const ScenarioDef>(load_scenario(test::source_path("scenarios/sonar-2d.yaml")));
+}
+}  // namespace
+
+TEST(HullPlacement, MapObstaclesAndTheSeabed) {
+  const auto s = sonar2d();
+  const HullPlacement p(*s);
+  const Quat level = quat_from_euler(0, 0, 0);
+  // The pile: a cylinder of radius 0.3 m at x = -2.5, y = -8, z 1..6 m; the hull 0.2 m thick
+  // (DeepLeng's capsule), level, its body origin at depth 2 m.
+  EXPECT_EQ(p.solid_at(Vec3(-2.5, -8.0, 2.0), level), "map obstacle 0 (map.obstacles[0])");
+  EXPECT_EQ(p.solid_at(Vec3(-2.5, -8.0 + 0.3 + 0.5 * s->vehicle.hull.diameter + 0.01, 2.0), level), std::nullopt);
+  EXPECT_EQ(p.solid_at(Vec3(-2.5, -8.0 + 0.3 + 0.5 * s->vehicle.hull.diameter - 0.01, 2.0), level),
+            "map obstacle 0 (map.obstacles[0])");
+  // The flat seabed at 6 m: touched from above, and the whole half-space below it.
+  const double r = 0.5 * s->vehicle.hull.diameter;
+  EXPECT_EQ(p.solid_at(Vec3(-6, 4, 6.0 - r - 0.01), level), std::nullopt);
+  EXPECT_EQ(p.solid_at(Vec3(-6, 4, 6.0 - r + 0.01), level), "the seabed");
+  EXPECT_EQ(p.solid_at(Vec3(-6, 4, 9.0), level), "the seabed");
+  EXPECT_EQ(p.solid_at(Vec3(-0.5, 0, 2), level), "the station's walls");
+  EXPECT_FALSE(p.map_solid_at(Vec3(-0.5, 0, 2), level));
+  EXPECT_TRUE(p.has_map_solids());
+  // map.collisions: false — the solids are only in the sonar's map, nothing to hit.
+  ScenarioDef ghost = *s;
+  ghost.map_collisions = false;
+  EXPECT_FALSE(HullPlacement(ghost).has_map_solids());
+  EXPECT_EQ(HullPlacement(ghost).solid_at(Vec3(-2.5, -8.0, 2.0), level), std::nullopt);
+  DockingEnv env(s);
+  EXPECT_THROW(env.reset_to(Vec3(-2.5, -8.0, 0.0), 0.0), std::invalid_argument);  // S = W shifted by 2 m in z
+}
+
+TEST(HullPlacement, SpawnsAreDrawnAgainOutOfTheMapsSolids) {
+  // sonar-2d with its pile moved into the spawn band's corner |x|, |y| in [7, 8.6] m (to x = -7.8,
+  // y = -8): drawn without the test, some starts put the hull into it.
+  auto moved = std::make_shared<ScenarioDef>(*sonar2d());
+  for (auto& v : moved->obstacle_meshes_W[0].vertices) v.x() -= 5.3;
+  const std::shared_ptr<const ScenarioDef> s = moved;
+  const HullPlacement p(*s);
+  auto ghost = std::make_shared<ScenarioDef>(*s);
+  ghost->map_collisions = false;  // no redraws
+  int in_pile_without = 0, in_pile_with = 0;
+  DockingEnv with(s), without(ghost);
+  for (std::uint64_t seed = 0; seed < 2000; ++seed) {
+    with.reset(seed);
+    without.reset(seed);
+    in_pile_without += p.map_solid_at(without.state().body.p_W, without.state().body.q_WB);
+    in_pile_with += p.map_solid_at(with.state().body.p_W, with.state().body.q_WB);
+  }
+  EXPECT_GT(in_pile_without, 0) << "the band should cross the pile";
+  EXPECT_EQ(in_pile_with, 0);
+  // A spawn region with no free start at all is refused, naming the key.
+  auto blocked = std::make_shared<ScenarioDef>(*s);
+  blocked->map_scene.seabed_depth = 1.0;  // above every start (depth 2 m)
+  blocked->sensors.clear();
+  blocked->task.observe_sonar = false;
+  DockingEnv env(blocked);
+  try {
+    env.reset(0);
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("task.spawn: 1000 starts drawn from the spawn region in a row put the "
+                                         "vehicle's hull into a map obstacle or the seabed"),
+              std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("in the seabed"), std::string::npos) << e.what();
+  }
+}

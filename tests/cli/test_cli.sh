@@ -55,6 +55,10 @@ expect_error "an hour-long control step at 0.1 ms" "--physics-step: too many phy
   "$bin" simulate "$veh" --actions "$demo" --control-step 3600 --physics-step 0.0001 --out "$tmp/never.csv"
 expect_error "a start inside the station" "--start: the pose (-0.5, 0, 2) m, (0, 0, 0) rad puts the vehicle's hull into the station's walls" \
   "$bin" simulate "$root/scenarios/paper-2d.yaml" --actions "$demo" --start -0.5,0,2,0,0,0 --out "$tmp/never.csv"
+expect_error "a start inside a map obstacle" "--start: the pose (-2.5, -8, 2) m, (0, 0, 0) rad puts the vehicle's hull into map obstacle 0 (map.obstacles[0])" \
+  "$bin" simulate "$root/scenarios/sonar-2d.yaml" --actions "$demo" --start -2.5,-8,2,0,0,0 --out "$tmp/never.csv"
+expect_error "a start in the seabed" "--start: the pose (-6, 4, 7) m, (0, 0, 0) rad puts the vehicle's hull into the seabed" \
+  "$bin" simulate "$root/scenarios/sonar-2d.yaml" --actions "$demo" --start -6,4,7,0,0,0 --out "$tmp/never.csv"
 expect_error "a start with the hull out of the water" "--start: the pose (0, 0, 0.1) m, (0, 0, 0) rad puts part of the vehicle's hull out of the water (its top at depth -0.04 m" \
   "$bin" simulate "$veh" --actions "$demo" --start 0,0,0.1,0,0,0 --out "$tmp/never.csv"
 printf 'surge,lat_rear\n0.5\n' > "$tmp/cols.csv"

@@ -77,8 +77,8 @@ int run_simulate(const SimulateOptions& o) {
     const Quat q = quat_from_euler(planar ? 0.0 : eta0(3), planar ? 0.0 : eta0(4), eta0(5));
     const std::string pose = fmt::format("--start: the pose ({:g}, {:g}, {:g}) m, ({:g}, {:g}, {:g}) rad puts ", eta0(0),
                                          eta0(1), eta0(2), eta0(3), eta0(4), eta0(5));
-    if (scenario && HullPlacement(*scenario).overlaps_station(eta0.head<3>(), q))
-      throw std::invalid_argument(pose + "the vehicle's hull into the station's walls (expected a pose in free water)");
+    if (const auto solid = scenario ? HullPlacement(*scenario).solid_at(eta0.head<3>(), q) : std::nullopt)
+      throw std::invalid_argument(pose + "the vehicle's hull into " + *solid + " (expected a pose in free water)");
     if (hull_breaks_surface(model->vehicle.hull, eta0.head<3>(), q))
       throw std::invalid_argument(pose + fmt::format("part of the vehicle's hull out of the water (its top at depth "
                                                      "{:.3g} m; expected the whole hull below the surface, z > 0 down)",

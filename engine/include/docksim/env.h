@@ -124,6 +124,7 @@ class DockingEnv {
  private:
   StepResult observe(double reward, bool terminated, bool truncated);
   StepResult start(const Vec3& p_S, double yaw_S, std::uint64_t current_seed);
+  Quat spawn_attitude(double yaw_S) const;  // q_WB of a start with yaw_S in the station frame
 
   std::shared_ptr<const ScenarioDef> scenario_;
   std::shared_ptr<const Model> model_;
@@ -139,7 +140,7 @@ class DockingEnv {
   std::unique_ptr<SuccessTracker> success_;
   std::unique_ptr<ContactClassifier> classifier_;
   std::unique_ptr<EnvSensors> sensors_;  // null without sensors
-  std::unique_ptr<HullPlacement> placement_;  // reset_to's test of its start (built on first use)
+  std::unique_ptr<HullPlacement> placement_;  // the tests of starts (built on first use)
 };
 
 // Draws a start (body origin in S, yaw in S) from the task's spawn distribution.

@@ -1,14 +1,19 @@
 // docksim — may the vehicle's hull be placed here? A start pose (docksim simulate --start, a
-// spawn) that puts the hull into the station's walls would begin with the body inside a solid
-// and Bullet would push it out or through (a hull started inside the back plate drove straight
-// through it): such poses are refused (docksim simulate --start, DockingEnv::reset_to). Spawn
-// regions are kept further away by the scenario reader (half a hull length plus its radius from
-// the station's bounds).
-// The hull is the capsule of vehicle.h's HullDef along body x; the test is exact against the
-// station mesh's triangles (station_geometry.h), plus "inside the material" for closed meshes.
+// spawn) that puts the hull into a solid — the station's walls, a map obstacle, the seabed —
+// would begin with the body inside it and Bullet would push it out or through (a hull started
+// inside the back plate drove straight through it): such poses are refused (docksim simulate
+// --start, DockingEnv::reset_to), and a random spawn that lands in a map obstacle or the seabed
+// is drawn again (DockingEnv::reset). Spawn regions are kept away from the station by the scenario
+// reader (half a hull length plus its radius from the station's bounds).
+// The hull is the capsule of vehicle.h's HullDef along body x; the test is exact against each
+// solid's triangles (station_geometry.h), plus "inside the material" for the closed ones (the
+// station mesh, boxes, cylinders, obstacle meshes), plus "below the seabed" for a flat seabed.
 #pragma once
 
 #include <memory>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "docksim/scenario.h"
 #include "docksim/types.h"
@@ -19,17 +24,28 @@ class StationGeometry;
 
 class HullPlacement {
  public:
-  // Nothing to test (every pose allowed) if the scenario's station has no mesh or no collisions.
+  // The scenario's collision bodies (collision_meshes): nothing to test (every pose allowed) for
+  // a station without a mesh or collisions and a map without obstacles, seabed or collisions.
   explicit HullPlacement(const ScenarioDef& s);
   ~HullPlacement();
   HullPlacement(HullPlacement&&) noexcept;
   HullPlacement& operator=(HullPlacement&&) noexcept;
 
-  // True if the hull with its body origin at p_W and attitude q_WB cuts into the station.
+  // What the hull with its body origin at p_W and attitude q_WB cuts into — "the station's
+  // walls", "map obstacle k (map.obstacles[k])" or "the seabed" —, or nullopt in free water.
+  std::optional<std::string> solid_at(const Vec3& p_W, const Quat& q_WB) const;
+  // The same for the station alone.
   bool overlaps_station(const Vec3& p_W, const Quat& q_WB) const;
+  // True if there is a map obstacle or a seabed to test (what a spawn is tested against).
+  bool has_map_solids() const;
+  bool map_solid_at(const Vec3& p_W, const Quat& q_WB) const;
 
  private:
-  std::unique_ptr<StationGeometry> geometry_;
+  struct Solid;
+  bool cuts(const Solid& s, const Vec3& p_W, const Quat& q_WB) const;
+  std::vector<Solid> solids_;  // the station (if any) first
+  bool has_station_ = false;
+  std::optional<double> seabed_depth_;  // a flat seabed's world z
   StationFrame frame_;
   Vec3 center_B_ = Vec3::Zero();
   double half_axis_ = 0.0, radius_ = 0.0;

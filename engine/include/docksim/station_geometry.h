@@ -39,6 +39,8 @@ class StationGeometry {
   // r to it) or lies inside the material of a closed mesh: a hull placed there would start inside
   // the station.
   bool capsule_overlaps(const Vec3& a_S, const Vec3& b_S, double r) const;
+  // The triangles only (for an open surface such as a seabed).
+  bool capsule_cuts(const Vec3& a_S, const Vec3& b_S, double r) const;
 
  private:
   bool hits_at_x(const Vec3& o_S, const Vec3& d_S) const;  // an axis-aligned ray with d_S.x() == 0

@@ -149,13 +149,17 @@ std::optional<std::size_t> StationGeometry::capture_overlap(const CaptureVolumeD
   return std::nullopt;
 }
 
-bool StationGeometry::capsule_overlaps(const Vec3& a_S, const Vec3& b_S, double r) const {
+bool StationGeometry::capsule_cuts(const Vec3& a_S, const Vec3& b_S, double r) const {
   Eigen::AlignedBox3d box(a_S.cwiseMin(b_S), a_S.cwiseMax(b_S));
   box.min().array() -= r;
   box.max().array() += r;
   for (std::size_t i = 0; i < tris_.size(); ++i)
     if (boxes_[i].intersects(box) && segment_triangle_distance(a_S, b_S, tris_[i]) < r) return true;
-  return inside_material(0.5 * (a_S + b_S));
+  return false;
+}
+
+bool StationGeometry::capsule_overlaps(const Vec3& a_S, const Vec3& b_S, double r) const {
+  return capsule_cuts(a_S, b_S, r) || inside_material(0.5 * (a_S + b_S));
 }
 
 }  // namespace docksim

@@ -128,20 +128,40 @@ Vec3 DockingEnv::nose_rel_S() const {
 StepResult DockingEnv::reset(std::optional<std::uint64_t> seed) {
   if (seed) rng_.seed(derive_seed(*seed, /*stream: spawns*/ 2));
   // (The scenario reader keeps every spawn region at least half a hull length plus its radius
-  // from the station's bounds, so a drawn start never cuts into the station.)
-  const Spawn sp = draw_spawn(scenario_->task.spawn, scenario_->station.docking.goal_S, model_->sim.mode, rng_);
+  // from the station's bounds, so a drawn start never cuts into the station.) A start whose hull
+  // cuts a map obstacle or the seabed is drawn again: spawns are uniform over the free part of
+  // the region (no draw is repeated in a map without solids, so those runs are unchanged).
+  Spawn sp = draw_spawn(scenario_->task.spawn, scenario_->station.docking.goal_S, model_->sim.mode, rng_);
+  const bool map_solids = scenario_->map_collisions && (!scenario_->obstacle_meshes_W.empty() || scenario_->seabed_mesh_W);
+  if (map_solids) {
+    if (!placement_) placement_ = std::make_unique<HullPlacement>(*scenario_);
+    constexpr int kMaxDraws = 1000;
+    for (int draws = 1; placement_->map_solid_at(frame_.to_world(sp.p_S), spawn_attitude(sp.yaw_S)); ++draws) {
+      if (draws == kMaxDraws)
+        throw std::invalid_argument(fmt::format(
+            "{}: task.spawn: {} starts drawn from the spawn region in a row put the vehicle's hull into a map "
+            "obstacle or the seabed (the last at ({:g}, {:g}, {:g}) m in the station frame, in {}): move the "
+            "region into free water", scenario_->file, kMaxDraws, sp.p_S.x(), sp.p_S.y(), sp.p_S.z(),
+            placement_->solid_at(frame_.to_world(sp.p_S), spawn_attitude(sp.yaw_S)).value_or("a solid")));
+      sp = draw_spawn(scenario_->task.spawn, scenario_->station.docking.goal_S, model_->sim.mode, rng_);
+    }
+  }
   return start(sp.p_S, sp.yaw_S, rng_());
+}
+
+Quat DockingEnv::spawn_attitude(double yaw_S) const {
+  return Quat(frame_.R_WS * quat_from_euler(0, 0, yaw_S).toRotationMatrix());
 }
 
 StepResult DockingEnv::reset_to(const Vec3& p_S, double yaw_S, std::uint64_t current_seed) {
   // Built on the first given start (its own copy of the station's triangles): reset() never needs it.
   if (!placement_) placement_ = std::make_unique<HullPlacement>(*scenario_);
-  const Quat q_WB(frame_.R_WS * quat_from_euler(0, 0, yaw_S).toRotationMatrix());
+  const Quat q_WB = spawn_attitude(yaw_S);
   const Vec3 p_W = frame_.to_world(p_S);
-  if (placement_->overlaps_station(p_W, q_WB))
+  if (const auto solid = placement_->solid_at(p_W, q_WB))
     throw std::invalid_argument(fmt::format("the start ({:g}, {:g}, {:g}) m, yaw {:g} rad in the station frame puts the "
-                                            "vehicle's hull into the station's walls (expected a pose in free water)",
-                                            p_S.x(), p_S.y(), p_S.z(), yaw_S));
+                                            "vehicle's hull into {} (expected a pose in free water)",
+                                            p_S.x(), p_S.y(), p_S.z(), yaw_S, *solid));
   if (hull_breaks_surface(model_->vehicle.hull, p_W, q_WB))
     throw std::invalid_argument(fmt::format("the start ({:g}, {:g}, {:g}) m in the station frame puts part of the "
                                             "vehicle's hull out of the water (its top at world depth {:.3g} m; expected "
