@@ -35,11 +35,28 @@ TEST(Thrusters, ThrustCurveAndClamp) {
   EXPECT_EQ(thrust_from_rpm(v.thrusters[0], -150.0), -40.0);
 }
 
+// The inverse law (the baseline's allocation uses it): k = 58.95 / 150^2 N/rpm^2, max 150 rpm.
+TEST(Thrusters, PeakThrustAndTheInverseLaw) {
+  VehicleDef v = test::deepleng();
+  ThrusterDef t = v.thrusters[0];
+  EXPECT_NEAR(peak_thrust(t), 58.95, 1e-12);
+  EXPECT_NEAR(command_for_thrust(t, 26.2), 100.0 / 150.0, 1e-12);   // 26.2 N at 100 rpm
+  EXPECT_NEAR(command_for_thrust(t, -26.2), -100.0 / 150.0, 1e-12);
+  EXPECT_EQ(command_for_thrust(t, 0.0), 0.0);
+  EXPECT_EQ(command_for_thrust(t, 1e6), 1.0);    // beyond the peak: full command
+  EXPECT_EQ(command_for_thrust(t, -1e6), -1.0);
+  for (double c : {-0.9, -0.3, 0.05, 0.5, 1.0})  // command -> thrust -> command
+    EXPECT_NEAR(command_for_thrust(t, thrust_from_rpm(t, c * t.max_rpm)), c, 1e-12) << c;
+  t.max_thrust = 40.0;  // the clamp bites first: peak 40 N at sqrt(40 / k) rpm
+  EXPECT_EQ(peak_thrust(t), 40.0);
+  EXPECT_NEAR(command_for_thrust(t, 100.0), std::sqrt(40.0 / t.thrust_coefficient) / 150.0, 1e-12);
+}
+
 TEST(Thrusters, StageClipsCommandsAndSumsTheWrench) {
   VehicleDef v = test::deepleng();
   auto A = thrust_allocation(v);
   std::vector<double> cmd = {2.0, 1.0, -1.0, 0.0, 0.0}, rpm(5, 0.0), thrust(5, 0.0);
-  Vec6 tau = thruster_stage(v, A, cmd, rpm, thrust, 0.01);
+  Vec6 tau = thruster_stage(v.thrusters, A, cmd, rpm, thrust, 0.01);
   EXPECT_EQ(rpm[0], 150.0);  // clipped to +1
   EXPECT_NEAR(tau(0), 58.95, 1e-12);
   EXPECT_NEAR(tau(1), 0.0, 1e-12);

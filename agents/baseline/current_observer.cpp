@@ -15,10 +15,7 @@ CurrentObserver::CurrentObserver(const DockingEnv& env, CurrentObserverConfig co
   allocation_.resize(6, static_cast<Eigen::Index>(act.size()));
   for (std::size_t j = 0; j < act.size(); ++j) {
     allocation_.col(static_cast<Eigen::Index>(j)) = env.model().allocation.col(static_cast<Eigen::Index>(act[j]));
-    const ThrusterDef& t = env.model().vehicle.thrusters[act[j]];
-    k_.push_back(t.thrust_coefficient);
-    max_rpm_.push_back(t.max_rpm);
-    max_thrust_.push_back(t.max_thrust);
+    thrusters_.push_back(env.model().vehicle.thrusters[act[j]]);
   }
 }
 
@@ -40,11 +37,9 @@ CurrentObserver::Sample CurrentObserver::sample(std::span<const float> o) const 
     s.nu << o[3], o[4], 0.0, 0.0, 0.0, o[5];
   }
   const std::size_t first_rpm = six ? 12 : 6;
-  Eigen::VectorXd T(static_cast<Eigen::Index>(k_.size()));
-  for (std::size_t j = 0; j < k_.size(); ++j) {
-    const double n = o[first_rpm + j] * max_rpm_[j];
-    T(static_cast<Eigen::Index>(j)) = std::clamp(k_[j] * n * std::fabs(n), -max_thrust_[j], max_thrust_[j]);
-  }
+  Eigen::VectorXd T(static_cast<Eigen::Index>(thrusters_.size()));
+  for (std::size_t j = 0; j < thrusters_.size(); ++j)
+    T(static_cast<Eigen::Index>(j)) = thrust_from_rpm(thrusters_[j], o[first_rpm + j] * thrusters_[j].max_rpm);
   s.tau = allocation_ * T;
   return s;
 }

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "docksim/env.h"
+#include "docksim/thrusters.h"
 
 namespace docksim::agents {
 
@@ -54,7 +55,7 @@ class CurrentObserver {
   Mode mode_;
   double dt_;
   Eigen::Matrix<double, 6, Eigen::Dynamic> allocation_;  // actuated thrusters' columns
-  std::vector<double> k_, max_rpm_, max_thrust_;
+  std::vector<ThrusterDef> thrusters_;  // the actuated ones, in action order
   bool have_previous_ = false;
   Sample previous_;
   Vec3 c_S_ = Vec3::Zero();

@@ -19,10 +19,8 @@ BaselineController::BaselineController(const DockingEnv& env, BaselineConfig con
     for (std::size_t i = 0; i < rows_.size(); ++i)
       A(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) =
           env.model().allocation(rows_[i], static_cast<Eigen::Index>(act[j]));
-    const ThrusterDef& t = env.model().vehicle.thrusters[act[j]];
-    k_.push_back(t.thrust_coefficient);
-    max_rpm_.push_back(t.max_rpm);
-    max_thrust_.push_back(std::min(t.max_thrust, t.thrust_coefficient * t.max_rpm * t.max_rpm));
+    thrusters_.push_back(env.model().vehicle.thrusters[act[j]]);
+    peak_thrust_.push_back(peak_thrust(thrusters_.back()));
   }
   pinv_ = A.completeOrthogonalDecomposition().pseudoInverse();
 }
@@ -116,7 +114,7 @@ std::vector<double> BaselineController::act(std::span<const float> obs) {
   const Eigen::VectorXd T0 = pinv_ * wrench, T1 = pinv_ * sway;
   double a = 1.0;
   for (Eigen::Index i = 0; i < T0.size(); ++i) {
-    const double lim = max_thrust_[static_cast<std::size_t>(i)];
+    const double lim = peak_thrust_[static_cast<std::size_t>(i)];
     if (std::fabs(T0(i) + a * T1(i)) <= lim) continue;
     if (std::fabs(T0(i)) >= lim || T1(i) == 0.0) {
       a = 0.0;
@@ -126,11 +124,7 @@ std::vector<double> BaselineController::act(std::span<const float> obs) {
   }
   const Eigen::VectorXd T = T0 + std::clamp(a, 0.0, 1.0) * T1;
   std::vector<double> cmd(static_cast<std::size_t>(T.size()));
-  for (std::size_t i = 0; i < cmd.size(); ++i) {
-    const double Ti = std::clamp(T(static_cast<Eigen::Index>(i)), -max_thrust_[i], max_thrust_[i]);
-    const double n = std::copysign(std::sqrt(std::fabs(Ti) / k_[i]), Ti);
-    cmd[i] = std::clamp(n / max_rpm_[i], -1.0, 1.0);
-  }
+  for (std::size_t i = 0; i < cmd.size(); ++i) cmd[i] = command_for_thrust(thrusters_[i], T(static_cast<Eigen::Index>(i)));
   return cmd;
 }
 

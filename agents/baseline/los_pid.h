@@ -26,6 +26,7 @@
 #include "baseline/current_observer.h"
 #include "controller.h"
 #include "docksim/env.h"
+#include "docksim/thrusters.h"
 
 namespace docksim::agents {
 
@@ -69,7 +70,8 @@ class BaselineController final : public Controller {
   double dt_;
   Eigen::MatrixXd pinv_;               // actuated thrust -> wrench rows, pseudo-inverse
   std::vector<int> rows_;              // wrench rows used: X Y N (+ Z M in 6 DOF)
-  std::vector<double> k_, max_rpm_, max_thrust_;
+  std::vector<ThrusterDef> thrusters_;  // the actuated ones, in action order
+  std::vector<double> peak_thrust_;     // their peak_thrust (thrusters.h) [N]
   const HydroModel* hydro_;
   CurrentObserver observer_;
   Phase phase_ = Phase::kToEntry;

@@ -6,6 +6,7 @@
 #include "commands.h"
 #include "docksim/env.h"
 #include "docksim/scenario.h"
+#include "docksim/thrusters.h"
 
 namespace docksim::cli {
 
@@ -45,7 +46,7 @@ int validate(const std::string& path) {
               steady_surge_speed(v, [&] {
                 double t = 0;
                 for (const auto& th : v.thrusters)
-                  t += std::min(th.max_thrust, th.thrust_coefficient * th.max_rpm * th.max_rpm) * std::max(0.0, th.direction_B.x());
+                  t += peak_thrust(th) * std::max(0.0, th.direction_B.x());
                 return t;
               }()));
   std::string actions;

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "docksim/sensor_def.h"
+#include "docksim/thrusters.h"  // ThrusterDef, RotorDynamicsDef
 #include "docksim/types.h"
 
 namespace docksim {
@@ -20,30 +21,6 @@ namespace docksim {
 //   kSigned:   D_fwd * u     (UUV Simulator; can make damping negative when reversing)
 //   kAbsolute: D_fwd * |u|   (damps reverse motion like forward motion)
 enum class ForwardSpeedTerm { kSigned, kAbsolute };
-
-// Rotor dynamics between the commanded and the actual rotor speed n [rpm].
-enum class RotorDynamicsType {
-  kZeroOrder,   // n = n_cmd
-  kFirstOrder,  // dn/dt = (n_cmd - n) / tau, integrated exactly: n += (n_cmd - n)(1 - exp(-dt/tau))
-  kYoerger,     // dn/dt = alpha * n_cmd - beta * n |n|   (Yoerger et al. 1990, as in UUV Simulator)
-};
-
-struct RotorDynamicsDef {
-  RotorDynamicsType type = RotorDynamicsType::kZeroOrder;
-  double time_constant = 0.0;  // tau [s], first order only (> 0)
-  double alpha = 0.0;          // Yoerger gain [1/s]
-  double beta = 0.0;           // Yoerger quadratic decay [1/(rpm s)]
-};
-
-struct ThrusterDef {
-  std::string name;
-  Vec3 position_B = Vec3::Zero();       // p_BoT_B: thruster position in the body frame [m]
-  Vec3 direction_B = Vec3::UnitX();     // unit thrust direction for positive rpm, body frame
-  double max_rpm = 0.0;                 // command +-1 maps linearly to +-max_rpm [rpm]
-  double thrust_coefficient = 0.0;      // k in thrust = k * n |n| [N/rpm^2]
-  double max_thrust = 0.0;              // |thrust| clamp [N] (> 0)
-  RotorDynamicsDef dynamics;
-};
 
 // Collision / looks shape of the hull: a cylinder along body x with hemispherical ends
 // (a capsule) of the given overall length and diameter, centred at hull_center_B.

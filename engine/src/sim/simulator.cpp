@@ -28,7 +28,7 @@ class SubstepStages final : public SubstepHandler {
     // Thrusters at t+: zero-order rotors jump to the new command. If the wrench jumps, the
     // kick straddling t gets half of the old and half of the new wrench.
     const Vec6 tau_before = s_.tau_thrust_B;
-    const Vec6 tau_after = thruster_stage(m_.vehicle, m_.allocation, s_.commands, s_.rpm, s_.thrust, 0.0);
+    const Vec6 tau_after = thruster_stage(m_.vehicle.thrusters, m_.allocation, s_.commands, s_.rpm, s_.thrust, 0.0);
     const Vec6 tau_thrust = 0.5 * (tau_before + tau_after);
     // Current at t, hydrodynamics, acceleration.
     const WorldAcceleration acc = world_acceleration(m_, k.q_WB, v_W, w_W, s_.current_W, tau_thrust);
@@ -201,7 +201,7 @@ bool Simulator::run_substeps(State& s, bool free, Eigen::AlignedBox3d* swept) {
       const Vec3 v_r_B = R_BW * (s.body.v_half_W - s.current_W), w_B = R_BW * s.body.w_half_W;
       s.thrust_energy += (tau_held_B.head<3>().dot(v_r_B) + tau_held_B.tail<3>().dot(w_B)) * h;
     }
-    s.tau_thrust_B = thruster_stage(m.vehicle, m.allocation, s.commands, s.rpm, s.thrust, h);
+    s.tau_thrust_B = thruster_stage(m.vehicle.thrusters, m.allocation, s.commands, s.rpm, s.thrust, h);
     current_advance(m.current, s.current, h);
     s.current_W = current_velocity_W(m.current, s.current);
     if (!body_is_sane(s.body)) {

@@ -6,6 +6,7 @@
 #include <Eigen/Eigenvalues>
 #include <fmt/format.h>
 
+#include "docksim/thrusters.h"
 #include "docksim/vehicle.h"
 #include "io/yaml_reader.h"
 #include "vehicle/column_name.h"
@@ -122,7 +123,7 @@ void warn_signed_damping(const VehicleDef& v, std::vector<std::string>* warnings
   if (!warnings || v.damping.forward_speed_term != ForwardSpeedTerm::kSigned) return;
   double thrust_x = 0.0;  // full surge thrust, forward or reverse [N]
   for (const auto& t : v.thrusters)
-    thrust_x += std::min(t.max_thrust, t.thrust_coefficient * t.max_rpm * t.max_rpm) * std::fabs(t.direction_B.x());
+    thrust_x += peak_thrust(t) * std::fabs(t.direction_B.x());
   const double u_fwd = steady_surge_speed(v, thrust_x);
   const double u_top = std::isfinite(u_fwd) ? std::max(u_fwd, 0.5) : 3.0;
   const char* hint = "; set `forward_speed_term: absolute` to damp reverse motion like forward motion";
