@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <set>
 #include <sstream>
+#include <type_traits>
 
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
@@ -194,6 +196,35 @@ void config_from_json(const ConfigFields& fields, const nlohmann::json& j, const
     std::visit([&](auto* p) { *p = j.at(f.key).get<std::remove_pointer_t<decltype(p)>>(); }, f.value);
     check_value(f, where);
   }
+}
+
+std::string config_yaml(const ConfigFields& fields, const std::string& algo, const std::string& header,
+                        const std::vector<std::string>& omit) {
+  std::string out = header + "\n\nalgo: " + algo + "\n";
+  for (const std::string section : {std::string("train"), algo}) {
+    out += section + ":\n";
+    for (const auto& f : fields) {
+      if (f.key.rfind(section + ".", 0) != 0 || std::find(omit.begin(), omit.end(), f.key) != omit.end()) continue;
+      std::string v;
+      std::visit(
+          [&](auto* p) {
+            using T = std::remove_pointer_t<decltype(p)>;
+            if constexpr (std::is_same_v<T, std::string>) {
+              const bool word = !p->empty() && std::all_of(p->begin(), p->end(), [](unsigned char ch) {
+                return std::isalnum(ch) || ch == '_' || ch == '-' || ch == '.';
+              });
+              v = word ? *p : nlohmann::json(*p).dump();  // a plain word bare (relu), else quoted
+            } else if constexpr (std::is_same_v<T, std::vector<std::int64_t>>) {
+              v = fmt::format("[{}]", fmt::join(*p, ", "));
+            } else {
+              v = nlohmann::json(*p).dump();
+            }
+          },
+          f.value);
+      out += fmt::format("  {:<26} {:<20} # {}\n", f.key.substr(section.size() + 1) + ":", v, f.doc);
+    }
+  }
+  return out;
 }
 
 std::string config_text(const ConfigFields& fields) {

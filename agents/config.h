@@ -55,5 +55,12 @@ void config_from_json(const ConfigFields& fields, const nlohmann::json& j, const
 std::string value_problem(const ConfigField& f);
 // "key = value  # doc" lines.
 std::string config_text(const ConfigFields& fields);
+// A YAML file for --config: `header` (comment lines), `algo: ALGO`, then a block per section
+// ("train", ALGO) with every key of that section but `omit` at its current value and its doc as a
+// comment.
+// configs/{td3,sac,ppo}.yaml are this output (docksim train --algo A --print-config-yaml; a test
+// keeps them so): each hyperparameter is documented once, in its ConfigField.
+std::string config_yaml(const ConfigFields& fields, const std::string& algo, const std::string& header,
+                        const std::vector<std::string>& omit = {});
 
 }  // namespace docksim::agents

@@ -1,5 +1,6 @@
-# TD3 on a docksim scenario: every key of agents/td3.h and the trainer at its default, with its
-# source. Use: docksim train SCENARIO --config configs/td3.yaml [--set key=value ...]
+# TD3 on a docksim scenario: every key of the trainer and of td3 with its value and what it is
+# (each documented once, in agents/). Written by: docksim train --algo td3 --print-config-yaml
+# Use: docksim train SCENARIO --config configs/td3.yaml [--set key=value ...]
 
 algo: td3
 train:
@@ -8,7 +9,7 @@ train:
   eval_episodes:             10                   # episodes per evaluation (paper: 10)
   checkpoint_every:          10000                # steps between checkpoints (0: end only)
   recent_episodes:           20                   # episodes in the progress line's averages
-  threads:                   2                    # worker threads: environments in parallel, twin critics side by side (results do not depend on it)
+  threads:                   2                    # worker threads (environments in parallel, twin critics side by side); results do not depend on it
 td3:
   hidden_sizes:              [400, 300, 200, 100] # hidden layers of the actor and both critics (paper)
   activation:                relu                 # hidden activation: relu or tanh (paper: relu)

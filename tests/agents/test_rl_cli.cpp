@@ -8,6 +8,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -161,6 +164,56 @@ TEST(RlCli, HyperparametersOutsideTheirDomainAreRefusedBeforeAnythingIsWritten) 
   EXPECT_EQ(run("train --algo td3 --config " + cfg + " --print-config", dir), 2);
   EXPECT_NE(read_text(dir / "err.txt").find("twice.yaml:3:3: td3.batch_size: given twice"), std::string::npos)
       << read_text(dir / "err.txt");
+}
+
+}  // namespace
+}  // namespace docksim::agents
+
+namespace docksim::agents {
+namespace {
+
+// Each hyperparameter is documented once, in its ConfigField: configs/{td3,sac,ppo}.yaml are
+// `docksim train --algo A --print-config-yaml` byte for byte, and every shipped preset (the
+// authors' too) lists every key of the trainer and its algorithm but the run's seed.
+TEST(RlCli, ShippedConfigsAreTheConfigStructs) {
+  namespace fs = std::filesystem;
+  TempDir dir("config_yaml");
+  for (const std::string algo : {"td3", "sac", "ppo"}) {
+    ASSERT_EQ(run("train --algo " + algo + " --print-config-yaml", dir), 0) << read_text(dir / "err.txt");
+    EXPECT_EQ(read_text(dir / "out.txt"), read_text(fs::path(kSource) / "configs" / (algo + ".yaml")))
+        << "configs/" << algo << ".yaml differs from --print-config-yaml: regenerate it with\n  docksim train --algo "
+        << algo << " --print-config-yaml > configs/" << algo << ".yaml";
+  }
+  for (const auto& e : fs::directory_iterator(fs::path(kSource) / "configs")) {
+    if (e.path().extension() != ".yaml") continue;
+    // "section:" and "  key: value" lines of the file, as dotted keys.
+    std::set<std::string> in_file;
+    std::string algo, section, line;
+    std::ifstream f(e.path());
+    while (std::getline(f, line)) {
+      if (line.empty() || line[0] == '#') continue;
+      const auto colon = line.find(':');
+      if (colon == std::string::npos) continue;
+      if (line[0] != ' ') {
+        section = line.substr(0, colon);
+        if (section == "algo") {
+          std::istringstream value(line.substr(colon + 1));
+          value >> algo;  // the first word after "algo:"
+        }
+      } else {
+        in_file.insert(section + "." + line.substr(line.find_first_not_of(' '), colon - line.find_first_not_of(' ')));
+      }
+    }
+    ASSERT_FALSE(algo.empty()) << e.path();
+    ASSERT_EQ(run("train --algo " + algo + " --print-config", dir), 0);
+    std::set<std::string> expected;
+    std::istringstream keys(read_text(dir / "out.txt"));
+    while (std::getline(keys, line)) {
+      const std::string key = line.substr(0, line.find(' '));
+      if ((key.rfind("train.", 0) == 0 || key.rfind(algo + ".", 0) == 0) && key != "train.seed") expected.insert(key);
+    }
+    EXPECT_EQ(in_file, expected) << e.path();
+  }
 }
 
 }  // namespace

@@ -26,8 +26,8 @@ struct SimulateOptions {
   std::string actions;
   std::string out;
   std::string mode = "6dof";
-  double control_step = 0.5;
-  double physics_step = 0.01;
+  double control_step = SimDef{}.control_step;  // the defaults are the Model's (model.h)
+  double physics_step = SimDef{}.physics_step;
   std::vector<double> current;  // vx, vy, vz
   std::vector<double> start = {0, 0, 2, 0, 0, 0};
   std::uint64_t seed = 0;

@@ -9,6 +9,7 @@
 #include <atomic>
 #include <csignal>
 #include <cmath>
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
@@ -45,6 +46,7 @@ struct TrainOptions {
   bool resume = false;
   bool force = false;
   bool print_config = false;
+  bool print_config_yaml = false;
 };
 
 std::string fmt_rate(double x) { return x < 0 ? "-" : fmt::format("{:.0f}%", 100.0 * x); }
@@ -90,6 +92,18 @@ int train(const TrainOptions& o) {
   agents::check_run_config(cfg);  // domains and cross-field limits, before anything is written
   if (o.print_config) {
     std::printf("algo = %s\n%s", cfg.algo.c_str(), agents::config_text(fields).c_str());
+    return 0;
+  }
+  if (o.print_config_yaml) {
+    std::string upper = cfg.algo;
+    for (char& ch : upper) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+    const std::string header = fmt::format(
+        "# {0} on a docksim scenario: every key of the trainer and of {1} with its value and what it is\n"
+        "# (each documented once, in agents/). Written by: docksim train --algo {1} --print-config-yaml\n"
+        "# Use: docksim train SCENARIO --config configs/{1}.yaml [--set key=value ...]",
+        upper, cfg.algo);
+    // (train.seed is the run's, given by --seed: a preset leaves it out)
+    std::printf("%s", agents::config_yaml(fields, cfg.algo, header, {"train.seed"}).c_str());
     return 0;
   }
 
@@ -209,6 +223,9 @@ Action add_train(CLI::App& app) {
                "Start afresh in a run directory that exists and is not empty: its contents are removed first "
                "(only a docksim output directory)");
   app.add_flag("--print-config", o->print_config, "Print every configuration key with its value and exit");
+  app.add_flag("--print-config-yaml", o->print_config_yaml,
+               "Print the trainer's and the algorithm's keys as a YAML file for --config and exit "
+               "(configs/{td3,sac,ppo}.yaml are this output)");
   return [o] { return train(*o); };
 }
 
