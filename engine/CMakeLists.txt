@@ -15,7 +15,7 @@ add_library(docksim
   src/currents/current.cpp
   src/util/random.cpp
   src/util/thread_pool.cpp
-  src/sim/kinematics.cpp
+  src/math/kinematics.cpp
   src/sim/model.cpp
   src/sim/state.cpp
   src/sim/body_acceleration.cpp

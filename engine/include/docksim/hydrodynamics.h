@@ -8,13 +8,11 @@
 // origin, in the SNAME body frame. Signs as in vehicle.h: matrices positive on the left side.
 #pragma once
 
+#include "docksim/kinematics.h"  // skew
 #include "docksim/types.h"
 #include "docksim/vehicle.h"
 
 namespace docksim {
-
-// Skew-symmetric cross-product matrix: S(a) b = a x b.
-Mat3 skew(const Vec3& a);
 
 // Coriolis-centripetal matrix of a symmetric 6x6 mass matrix M (Fossen 2011, eq. 3.46/6.43):
 //   C(nu) = [ 0_3x3              -S(M11 nu1 + M12 nu2) ]

@@ -6,12 +6,6 @@
 
 namespace docksim {
 
-Mat3 skew(const Vec3& a) {
-  Mat3 S;
-  S << 0.0, -a.z(), a.y(), a.z(), 0.0, -a.x(), -a.y(), a.x(), 0.0;
-  return S;
-}
-
 Mat6 coriolis_from_mass(const Mat6& M, const Vec6& nu) {
   const Vec3 nu1 = nu.head<3>(), nu2 = nu.tail<3>();
   const Vec3 a = M.topLeftCorner<3, 3>() * nu1 + M.topRightCorner<3, 3>() * nu2;

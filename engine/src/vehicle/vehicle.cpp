@@ -1,6 +1,6 @@
 #include <cmath>
 
-#include "docksim/hydrodynamics.h"
+#include "docksim/kinematics.h"  // skew
 #include "docksim/vehicle.h"
 
 namespace docksim {

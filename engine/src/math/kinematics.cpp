@@ -6,6 +6,12 @@
 
 namespace docksim {
 
+Mat3 skew(const Vec3& a) {
+  Mat3 S;
+  S << 0.0, -a.z(), a.y(), a.z(), 0.0, -a.x(), -a.y(), a.x(), 0.0;
+  return S;
+}
+
 Quat quat_from_euler(double phi, double theta, double psi) {
   return Quat(Eigen::AngleAxisd(psi, Vec3::UnitZ()) * Eigen::AngleAxisd(theta, Vec3::UnitY()) *
               Eigen::AngleAxisd(phi, Vec3::UnitX()));
