@@ -5,9 +5,9 @@ add_library(docksim
   src/io/input_limits.cpp
   src/io/yaml_reader.cpp
   src/io/csv_io.cpp
-  src/io/actions_csv.cpp
+  src/vehicle/actions_csv.cpp
   src/io/output_dir.cpp
-  src/io/trajectory_io.cpp
+  src/sim/trajectory_io.cpp
   src/vehicle/vehicle.cpp
   src/vehicle/vehicle_yaml.cpp
   src/hydrodynamics/hydrodynamics.cpp

@@ -47,6 +47,7 @@ add_library(docksim_scene STATIC
   figure_video.cpp
   scene_builder.cpp
   snapshots.cpp
+  sonar_rays.cpp
   trajectory_data.cpp
 )
 target_link_libraries(docksim_scene

@@ -1,6 +1,6 @@
 # docksim_sensing: occupancy maps (OctoMap) and sonar. The only code in docksim that includes
-# OctoMap headers; its public headers (docksim/occupancy_map.h, docksim/sonar.h,
-# docksim/sonar_rays.h) use Eigen only. libdocksim links it privately (the environment's sonar
+# OctoMap headers; its public headers (docksim/occupancy_map.h, docksim/sonar.h) use Eigen only
+# (the scans drawn as rays, docksim/sonar_rays.h, are the renderer's: render/sonar_rays.cpp). libdocksim links it privately (the environment's sonar
 # observation) and it links libdocksim (errors, meshes, random numbers): a cycle of two static
 # libraries, which CMake resolves by repeating them on the link line.
 find_package(octomap REQUIRED)
@@ -13,7 +13,6 @@ add_library(docksim_sensing STATIC
   occupancy_map.cpp
   ray_cast.cpp
   sonar.cpp
-  sonar_rays.cpp
 )
 target_include_directories(docksim_sensing PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(docksim_sensing PUBLIC docksim PRIVATE ${OCTOMAP_LIBRARIES} fmt::fmt)
