@@ -2,6 +2,7 @@
 # Long libFuzzer runs of every reader harness (tests/fuzz), from their seeds (tests/fuzz/run_fuzz.sh):
 #   bench/fuzz.sh [RUNS] [JOBS] [TARGET ...]     (default 1000000 executions per target, 2 at a time)
 #   FUZZ_SECONDS=600 bench/fuzz.sh ...           (also stop each target after this many seconds)
+#   kill -USR1 <pid of a fuzz_TARGET>            (stop one gracefully: its row is written, with its count)
 # Needs the fuzz preset built: cmake --preset fuzz && cmake --build --preset fuzz -j2
 # Writes bench/results/<machine>/fuzz.csv (one row per target: executions, seconds, executions per
 # second, peak memory, corpus growth, result) and the libFuzzer logs to build-fuzz/fuzz-long/. A
@@ -40,7 +41,11 @@ run_one() {
   corpus=$(ls "$work/$t/corpus" | wc -l)
   secs=$(awk -v a="$start" -v b="$end" 'BEGIN { printf "%.1f", b - a }')
   rate=$(awk -v n="${execs:-0}" -v s="$secs" 'BEGIN { printf "%.1f", n / s }')
-  if [ "$status" -eq 0 ]; then result=clean; else result="FAILED: $(ls "$work/$t/artifacts" | head -1)"; fi
+  # A run stopped early on request (kill -USR1: libFuzzer exits gracefully with its stats, status 0)
+  # or by --max_total_time is clean but short of RUNS: the row says so.
+  if [ "$status" -eq 0 ] && [ "${execs:-0}" -ge "$runs" ]; then result=clean
+  elif [ "$status" -eq 0 ]; then result="clean; stopped before $runs executions"
+  else result="FAILED: $(ls "$work/$t/artifacts" | head -1)"; fi
   echo "$t,${execs:-0},$secs,$rate,${rss:-},$seeds,$corpus,$result,$(clang++-14 --version | head -1 | sed 's/,//g'),$(date -u +%Y-%m-%d),$load,$jobs" >> "$csv"
   printf '%-9s %10s executions in %8.1f s (%s/s), %s\n' "$t" "${execs:-0}" "$secs" "$rate" "$result"
   [ "$status" -eq 0 ]
