@@ -10,6 +10,7 @@ target_link_libraries(docksim_control PUBLIC docksim nlohmann_json::nlohmann_jso
 find_package(ZLIB REQUIRED)
 add_library(docksim_rl STATIC
   agent.cpp
+  algorithms.cpp
   archive.cpp
   config.cpp
   data_parallel.cpp

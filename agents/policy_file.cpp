@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "algorithms.h"
 #include "docksim/error.h"
 #include "npz.h"
 #include "sha256.h"
@@ -146,8 +147,8 @@ static PolicyFile read_policy(const std::string& path) {
 
   PolicyFile p;
   p.algorithm = r.str(h, "algorithm", "header.algorithm");
-  if (p.algorithm != "td3" && p.algorithm != "sac" && p.algorithm != "ppo")
-    r.fail("header.algorithm", fmt::format("unknown algorithm (got '{}', expected td3, sac or ppo)", p.algorithm));
+  if (!is_algorithm(p.algorithm))
+    r.fail("header.algorithm", fmt::format("unknown algorithm (got '{}', expected {})", p.algorithm, algorithm_choices()));
   p.observation_space = r.box(r.at(h, "observation_space", "header.observation_space", json::value_t::object),
                               "header.observation_space");
   p.action_space = r.box(r.at(h, "action_space", "header.action_space", json::value_t::object), "header.action_space");

@@ -11,6 +11,7 @@
 
 #include <fmt/format.h>
 
+#include "algorithms.h"
 #include "docksim/csv_io.h"
 #include "docksim/error.h"
 #include "docksim/random.h"
@@ -108,7 +109,7 @@ std::unique_ptr<Agent> make_agent(const RunConfig& c, nn::Index D, nn::Index A, 
   if (c.algo == "td3") return std::make_unique<Td3Agent>(c.td3, D, A, seed);
   if (c.algo == "sac") return std::make_unique<SacAgent>(c.sac, D, A, seed);
   if (c.algo == "ppo") return std::make_unique<PpoAgent>(c.ppo, D, A, seed);
-  throw std::invalid_argument(fmt::format("unknown algorithm '{}' (expected td3, sac or ppo)", c.algo));
+  throw std::invalid_argument(fmt::format("unknown algorithm '{}' (expected {})", c.algo, algorithm_choices()));
 }
 
 EvalResult evaluate(TrainEnv& env, PolicyNet& policy, int episodes, std::uint64_t seed) {

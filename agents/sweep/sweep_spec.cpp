@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "algorithms.h"
 #include "docksim/error.h"
 #include "docksim/scenario.h"
 #include "docksim/yaml_node.h"
@@ -18,7 +19,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::vector<std::string> kAlgorithms = {"td3", "sac", "ppo"};
+const std::vector<std::string>& kAlgorithms = agents::algorithm_names();
 
 std::string where_of(const YamlNode& n) {
   const SourceLocation w = n.where();

@@ -19,6 +19,7 @@
 
 #include <fmt/format.h>
 
+#include "algorithms.h"
 #include "commands.h"
 #include "data_dir.h"
 #include "docksim/error.h"
@@ -87,8 +88,9 @@ int train(const TrainOptions& o) {
   if (!o.algo.empty()) cfg.algo = o.algo;
   if (o.steps) cfg.train.steps = *o.steps;
   if (o.seed) cfg.train.seed = *o.seed;
-  if (cfg.algo != "td3" && cfg.algo != "sac" && cfg.algo != "ppo")
-    throw std::invalid_argument(fmt::format("--algo: unknown algorithm '{}' (expected td3, sac or ppo)", cfg.algo));
+  if (!agents::is_algorithm(cfg.algo))
+    throw std::invalid_argument(fmt::format("--algo: unknown algorithm '{}' (expected {})", cfg.algo,
+                                            agents::algorithm_choices()));
   agents::check_run_config(cfg);  // domains and cross-field limits, before anything is written
   if (o.print_config) {
     std::printf("algo = %s\n%s", cfg.algo.c_str(), agents::config_text(fields).c_str());
