@@ -265,6 +265,13 @@ void check_cells(const SweepSpec& s) {
       cfg.algo = algo;
       cfg.train.steps = s.steps;
       if (cfg.train.steps < 1) throw std::invalid_argument("train.steps must be >= 1");
+      try {  // the limits across keys (a batch larger than the buffer, ...) as `docksim train` checks them
+        agents::check_run_config(cfg);
+      } catch (const std::invalid_argument& e) {
+        const std::string where = !cs.set_where.empty() ? cs.set_where.back() : !cs.file_where.empty() ? cs.file_where : s.file;
+        throw LoadError({where, 0, 0}, "configs." + cs.name,
+                        fmt::format("{} with this config set: {}", algo, e.what()));
+      }
     }
 }
 

@@ -128,6 +128,12 @@ TEST_F(SweepSpecTest, BadInputNamesFileLineColumnAndKey) {
   EXPECT_EQ(error_of(base + "aggregate: {bootstrap: 10}\n"),
             f + ":4:24: aggregate.bootstrap: out of range (got 10, expected >= 100 resamples)");
   EXPECT_EQ(error_of("algorithms: [ppo]\nseeds: 1\n"), f + ":1:1: scenarios: required key is missing");
+  // Limits across keys are checked before any cell runs, as `docksim train` checks them.
+  const std::string big = error_of(base + "configs: {big: {set: [ppo.batch_size=100000]}}\n");
+  EXPECT_EQ(big.rfind(f + ":4:", 0), 0u) << big;
+  EXPECT_NE(big.find("configs.big: ppo with this config set: ppo.batch_size: larger than a rollout (got 100000"),
+            std::string::npos)
+      << big;
   EXPECT_EQ(error_of("scenarios: [paper-2d\n"), f + ":2:1: YAML syntax error: end of sequence flow not found");
 }
 
