@@ -127,7 +127,8 @@ PolicyFile load_policy(const std::string& path) {
 }
 
 static PolicyFile read_policy(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path)) throw LoadError({path, 0, 0}, "", "no such policy file");
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw LoadError({path, 0, 0}, "", "no such policy file");
   const std::vector<NpyArray> arrays = read_npz(path);
   std::map<std::string, const NpyArray*> by_name;
   for (const auto& a : arrays) by_name[a.name] = &a;
@@ -253,7 +254,8 @@ std::vector<std::string> check_policy_fits(const PolicyFile& p, const Box& obs, 
   std::vector<std::string> warnings;
   if (p.observation_space.low != obs.low || p.observation_space.high != obs.high)
     warnings.push_back(fmt::format("{}: the observation bounds differ from those of {}", policy_path, scenario_file));
-  if (!p.scenario_sha256.empty() && std::filesystem::is_regular_file(scenario_file) &&
+  std::error_code ec;
+  if (!p.scenario_sha256.empty() && std::filesystem::is_regular_file(scenario_file, ec) &&
       sha256_file(scenario_file) != p.scenario_sha256)
     warnings.push_back(fmt::format("{}: trained on a scenario file with other content ({}, sha256 {}) than {}",
                                    policy_path, p.scenario_file, p.scenario_sha256.substr(0, 12), scenario_file));

@@ -30,7 +30,12 @@ csv=$out/fuzz.csv
 run_one() {
   local t=$1 start end status execs rss seeds corpus secs rate result
   start=$(date +%s.%N)
-  LSAN_OPTIONS=suppressions=$root/tests/lsan.supp ASAN_OPTIONS=detect_leaks=1 \
+  # Inputs are written to a RAM file system when there is one: a stall of the machine while a full
+  # build and the tests ran beside the runs (disk writeback, probably) once made two harnesses
+  # exceed the 1 s limit in the same second on inputs that take 30-100 ms.
+  local tmpdir=${FUZZ_TMPDIR:-/tmp}
+  [ -z "${FUZZ_TMPDIR:-}" ] && [ -d /dev/shm ] && [ -w /dev/shm ] && tmpdir=/dev/shm
+  TMPDIR=$tmpdir LSAN_OPTIONS=suppressions=$root/tests/lsan.supp ASAN_OPTIONS=detect_leaks=1 \
     "$root/tests/fuzz/run_fuzz.sh" "$build/tests/fuzz/fuzz_$t" "$t" "$work/$t" \
     -runs="$runs" ${FUZZ_SECONDS:+-max_total_time=$FUZZ_SECONDS} > "$work/$t.log" 2>&1
   status=$?

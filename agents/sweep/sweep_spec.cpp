@@ -96,7 +96,8 @@ SweepSpec load_sweep(const std::string& path, const std::string& shipped) {
   for (std::size_t i = 0; i < scen_text.size(); ++i) {
     ScenarioRef r{"", resolve_scenario(scen_text[i], base, shipped)};
     r.name = fs::path(r.file).stem().string();
-    if (!fs::is_regular_file(r.file))
+    std::error_code ec;  // (a name the file system refuses, e.g. too long, is "no such file" too)
+    if (!fs::is_regular_file(r.file, ec))
       scen.at(i).fail(fmt::format("no such scenario file (got '{}', looked for {})", scen_text[i], r.file));
     if (!names.insert(r.name).second)
       scen.at(i).fail(fmt::format("a second scenario named '{}' (scenarios are named by their file's stem)", r.name));
@@ -134,7 +135,8 @@ SweepSpec load_sweep(const std::string& path, const std::string& shipped) {
           for (const auto& algo : s.algorithms) {
             std::string resolved = cs.file;
             if (auto at = resolved.find("{algo}"); at != std::string::npos) resolved.replace(at, 6, algo);
-            if (!fs::is_regular_file(resolved))
+            std::error_code ec;
+            if (!fs::is_regular_file(resolved, ec))
               f->fail(fmt::format("no such config file (got '{}', looked for {}{})", f->as_string(), resolved,
                                   cs.file == resolved ? "" : " for " + algo));
           }

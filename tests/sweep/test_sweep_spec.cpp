@@ -128,6 +128,13 @@ TEST_F(SweepSpecTest, BadInputNamesFileLineColumnAndKey) {
   EXPECT_EQ(error_of(base + "aggregate: {bootstrap: 10}\n"),
             f + ":4:24: aggregate.bootstrap: out of range (got 10, expected >= 100 resamples)");
   EXPECT_EQ(error_of("algorithms: [ppo]\nseeds: 1\n"), f + ":1:1: scenarios: required key is missing");
+  // A file name the file system refuses (longer than NAME_MAX: ENAMETOOLONG) is "no such file",
+  // not a std::filesystem::filesystem_error (found by the sweep fuzzer).
+  const std::string long_name(300, 'x');
+  EXPECT_NE(error_of(base + "configs: {a: {file: " + long_name + ".yaml}}\n").find("configs.a.file: no such config file"),
+            std::string::npos);
+  EXPECT_NE(error_of("scenarios: [" + long_name + "]\nalgorithms: [ppo]\nseeds: 1\n").find("scenarios[0]: no such scenario file"),
+            std::string::npos);
   // Limits across keys are checked before any cell runs, as `docksim train` checks them.
   const std::string big = error_of(base + "configs: {big: {set: [ppo.batch_size=100000]}}\n");
   EXPECT_EQ(big.rfind(f + ":4:", 0), 0u) << big;

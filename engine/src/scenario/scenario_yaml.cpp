@@ -409,7 +409,8 @@ ScenarioDef read_scenario(const YamlNode& root, const std::string& path) {
 
   YamlNode vnode = root["vehicle"];
   s.vehicle_file = resolve(vnode, dir);
-  if (!fs::exists(s.vehicle_file))
+  std::error_code ec;  // (a name the file system refuses, e.g. too long, is "not found" too)
+  if (!fs::exists(s.vehicle_file, ec))
     vnode.fail(fmt::format("vehicle file not found (got '{}', resolved to {})", vnode.as_string(), s.vehicle_file));
   s.vehicle = load_vehicle(s.vehicle_file, &s.warnings);
 
