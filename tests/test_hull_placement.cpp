@@ -103,11 +103,11 @@ TEST(HullPlacement, MapObstaclesAndTheSeabed) {
   EXPECT_EQ(p.solid_at(Vec3(-6, 4, 9.0), level), "the seabed");
   EXPECT_EQ(p.solid_at(Vec3(-0.5, 0, 2), level), "the station's walls");
   EXPECT_FALSE(p.map_solid_at(Vec3(-0.5, 0, 2), level));
-  EXPECT_TRUE(p.has_map_solids());
+  EXPECT_TRUE(HullPlacement::has_map_solids(*s));
   // map.collisions: false — the solids are only in the sonar's map, nothing to hit.
   ScenarioDef ghost = *s;
   ghost.map_collisions = false;
-  EXPECT_FALSE(HullPlacement(ghost).has_map_solids());
+  EXPECT_FALSE(HullPlacement::has_map_solids(ghost));
   EXPECT_EQ(HullPlacement(ghost).solid_at(Vec3(-2.5, -8.0, 2.0), level), std::nullopt);
   DockingEnv env(s);
   EXPECT_THROW(env.reset_to(Vec3(-2.5, -8.0, 0.0), 0.0), std::invalid_argument);  // S = W shifted by 2 m in z

@@ -153,7 +153,7 @@ TEST(SensingErrors, BinaryFiles) {
     map.write_bt("/nonexistent-dir/map.bt");
     FAIL() << "no error";
   } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()), "/nonexistent-dir/map.bt: cannot create the OctoMap file: No such file or directory");
+    EXPECT_EQ(std::string(e.what()), "/nonexistent-dir/map.bt: cannot create the OctoMap file: /nonexistent-dir is not a directory");
   }
 }
 

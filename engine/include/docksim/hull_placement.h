@@ -36,8 +36,9 @@ class HullPlacement {
   std::optional<std::string> solid_at(const Vec3& p_W, const Quat& q_WB) const;
   // The same for the station alone.
   bool overlaps_station(const Vec3& p_W, const Quat& q_WB) const;
-  // True if there is a map obstacle or a seabed to test (what a spawn is tested against).
-  bool has_map_solids() const;
+  // True if s has a map obstacle or a seabed that collides (what a spawn is tested against):
+  // without one, a spawn needs no test and no HullPlacement.
+  static bool has_map_solids(const ScenarioDef& s);
   bool map_solid_at(const Vec3& p_W, const Quat& q_WB) const;
 
  private:

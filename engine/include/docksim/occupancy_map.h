@@ -106,8 +106,8 @@ class OccupancyMap {
   // Reads an OctoMap binary file (.bt). Throws LoadError (file = path) if it cannot.
   static OccupancyMap read_bt(const std::string& path);
   // Writes the map as an OctoMap binary file (.bt; octovis and other OctoMap tools open it), in
-  // the world's NED axes or turned into ENU (MapFileFrame). Atomic: written to a temporary beside
-  // `path` (temp_files.h), synced and renamed into place, so `path` is whole or untouched. Throws
+  // the world's NED axes or turned into ENU (MapFileFrame). Atomic (AtomicFile: a temporary beside
+  // `path`, synced and renamed into place), so `path` is whole or untouched; its directory must exist. Throws
   // std::runtime_error with the path and the system's reason if it cannot be written. read_bt
   // reads a file as it is (an ENU file stays ENU).
   void write_bt(const std::string& path, MapFileFrame frame = MapFileFrame::kNed) const;

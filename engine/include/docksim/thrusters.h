@@ -39,7 +39,6 @@ struct ThrusterDef {
   RotorDynamicsDef dynamics;
 };
 
-
 // One rotor advanced by dt [s] towards n_cmd [rpm]; returns the new rotor speed [rpm].
 double rotor_step(const RotorDynamicsDef& dyn, double n, double n_cmd, double dt);
 

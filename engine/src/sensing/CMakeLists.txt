@@ -1,8 +1,9 @@
 # docksim_sensing: occupancy maps (OctoMap) and sonar. The only code in docksim that includes
 # OctoMap headers; its public headers (docksim/occupancy_map.h, docksim/sonar.h) use Eigen only
-# (the scans drawn as rays, docksim/sonar_rays.h, are the renderer's: render/sonar_rays.cpp). libdocksim links it privately (the environment's sonar
-# observation) and it links libdocksim (errors, meshes, random numbers): a cycle of two static
-# libraries, which CMake resolves by repeating them on the link line.
+# (scans drawn as rays, docksim/sonar_rays.h, are the renderer's: render/sonar_rays.cpp).
+# libdocksim links it privately (the environment's sonar observation) and it links libdocksim
+# (errors, meshes, random numbers, atomic files): a cycle of two static libraries, which CMake
+# resolves by repeating them on the link line.
 find_package(octomap REQUIRED)
 
 add_library(docksim_sensing STATIC

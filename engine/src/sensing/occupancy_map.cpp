@@ -1,18 +1,12 @@
 // Building, reading and writing occupancy maps (OctoMap; see map_octree.h).
 #include "docksim/occupancy_map.h"
 
-#include <fcntl.h>
-#include <unistd.h>
-
-#include <cerrno>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <stdexcept>
 
 #include <fmt/format.h>
 
-#include "docksim/temp_files.h"
+#include "docksim/csv_io.h"  // AtomicFile
 
 #include "map_octree.h"
 #include "map_scene_def.h"
@@ -139,29 +133,16 @@ bool OccupancyMap::write_bt(std::ostream& out, MapFileFrame frame) const {
 }
 
 void OccupancyMap::write_bt(const std::string& path, MapFileFrame frame) const {
-  const std::string tmp = unique_temp_name(path);
-  auto fail = [&](const std::string& what, int err) {
-    std::error_code ec;
-    std::filesystem::remove(tmp, ec);
-    forget_temp(tmp);
-    throw std::runtime_error(fmt::format("{}: {}: {}", path, what, err ? std::strerror(err) : "write error"));
-  };
-  {
-    std::ofstream f(tmp, std::ios::binary);
-    if (!f) fail("cannot create the OctoMap file", errno);
-    errno = 0;
-    if (!write_bt(f, frame)) fail("cannot write the OctoMap file", errno);
-  }
-  const int fd = ::open(tmp.c_str(), O_RDONLY | O_CLOEXEC);  // its data on disk before the rename
-  if (fd < 0 || ::fsync(fd) != 0) {
-    const int err = errno;
-    if (fd >= 0) ::close(fd);
-    fail("cannot sync the OctoMap file", err);
-  }
-  ::close(fd);
+  // AtomicFile (temporary, fsync, rename; the system's reason on failure) would create a missing
+  // directory: a map file goes only into one that exists.
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
   std::error_code ec;
-  rename_temp(tmp, path, ec);
-  if (ec) fail("cannot rename the OctoMap file into place", ec.value());
+  if (!parent.empty() && !std::filesystem::is_directory(parent, ec))
+    throw std::runtime_error(fmt::format("{}: cannot create the OctoMap file: {} is not a directory", path, parent.string()));
+  AtomicFile file(path);
+  if (!write_bt(file.out(), frame) && file.out())
+    throw std::runtime_error(path + ": OctoMap could not write the tree");
+  file.commit();  // a failed stream throws here, with the system's reason
 }
 
 double OccupancyMap::resolution() const { return impl_->stats.resolution; }

@@ -132,8 +132,7 @@ StepResult DockingEnv::reset(std::optional<std::uint64_t> seed) {
   // cuts a map obstacle or the seabed is drawn again: spawns are uniform over the free part of
   // the region (no draw is repeated in a map without solids, so those runs are unchanged).
   Spawn sp = draw_spawn(scenario_->task.spawn, scenario_->station.docking.goal_S, model_->sim.mode, rng_);
-  const bool map_solids = scenario_->map_collisions && (!scenario_->obstacle_meshes_W.empty() || scenario_->seabed_mesh_W);
-  if (map_solids) {
+  if (HullPlacement::has_map_solids(*scenario_)) {
     if (!placement_) placement_ = std::make_unique<HullPlacement>(*scenario_);
     constexpr int kMaxDraws = 1000;
     for (int draws = 1; placement_->map_solid_at(frame_.to_world(sp.p_S), spawn_attitude(sp.yaw_S)); ++draws) {

@@ -24,7 +24,7 @@ HullPlacement::HullPlacement(const ScenarioDef& s) : frame_(station_frame(s.stat
     solids_.push_back({"the station's walls", std::make_unique<StationGeometry>(*s.station_mesh_W, frame_), true});
     has_station_ = true;
   }
-  if (!s.map_collisions) return;
+  if (!has_map_solids(s)) return;
   for (std::size_t k = 0; k < s.obstacle_meshes_W.size(); ++k)
     solids_.push_back({fmt::format("map obstacle {} (map.obstacles[{}])", k, k),
                        std::make_unique<StationGeometry>(s.obstacle_meshes_W[k], frame_), true});
@@ -57,7 +57,9 @@ bool HullPlacement::overlaps_station(const Vec3& p_W, const Quat& q_WB) const {
   return has_station_ && cuts(solids_.front(), p_W, q_WB);
 }
 
-bool HullPlacement::has_map_solids() const { return solids_.size() > (has_station_ ? 1u : 0u); }
+bool HullPlacement::has_map_solids(const ScenarioDef& s) {
+  return s.map_collisions && (!s.obstacle_meshes_W.empty() || s.seabed_mesh_W);
+}
 
 bool HullPlacement::map_solid_at(const Vec3& p_W, const Quat& q_WB) const {
   for (std::size_t i = has_station_ ? 1 : 0; i < solids_.size(); ++i)
