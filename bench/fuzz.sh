@@ -3,6 +3,8 @@
 #   bench/fuzz.sh [RUNS] [JOBS] [TARGET ...]     (default 1000000 executions per target, 2 at a time)
 #   FUZZ_SECONDS=600 bench/fuzz.sh ...           (also stop each target after this many seconds)
 #   kill -USR1 <pid of a fuzz_TARGET>            (stop one gracefully: its row is written, with its count)
+#   FUZZ_CONTINUE=1 bench/fuzz.sh RUNS 1 TARGET  (continue TARGET's corpus of an earlier run instead of
+#                                                 starting from the seeds; the row says from how many inputs)
 # Needs the fuzz preset built: cmake --preset fuzz && cmake --build --preset fuzz -j2
 # Writes bench/results/<machine>/fuzz.csv (one row per target: executions, seconds, executions per
 # second, peak memory, corpus growth, result) and the libFuzzer logs to build-fuzz/fuzz-long/. A
@@ -33,10 +35,14 @@ run_one() {
   # Inputs are written to a RAM file system when there is one: a stall of the machine while a full
   # build and the tests ran beside the runs (disk writeback, probably) once made two harnesses
   # exceed the 1 s limit in the same second on inputs that take 30-100 ms.
+  local continued=""
+  if [ "${FUZZ_CONTINUE:-0}" = 1 ] && [ -d "$work/$t/corpus" ]; then
+    continued="; continued an earlier run's corpus of $(ls "$work/$t/corpus" | wc -l) inputs"
+  fi
   local tmpdir=${FUZZ_TMPDIR:-/tmp}
   [ -z "${FUZZ_TMPDIR:-}" ] && [ -d /dev/shm ] && [ -w /dev/shm ] && tmpdir=/dev/shm
   TMPDIR=$tmpdir LSAN_OPTIONS=suppressions=$root/tests/lsan.supp ASAN_OPTIONS=detect_leaks=1 \
-    "$root/tests/fuzz/run_fuzz.sh" "$build/tests/fuzz/fuzz_$t" "$t" "$work/$t" \
+    FUZZ_CONTINUE=${FUZZ_CONTINUE:-0} "$root/tests/fuzz/run_fuzz.sh" "$build/tests/fuzz/fuzz_$t" "$t" "$work/$t" \
     -runs="$runs" ${FUZZ_SECONDS:+-max_total_time=$FUZZ_SECONDS} > "$work/$t.log" 2>&1
   status=$?
   end=$(date +%s.%N)
@@ -51,6 +57,7 @@ run_one() {
   if [ "$status" -eq 0 ] && [ "${execs:-0}" -ge "$runs" ]; then result=clean
   elif [ "$status" -eq 0 ]; then result="clean; stopped before $runs executions"
   else result="FAILED: $(ls "$work/$t/artifacts" | head -1)"; fi
+  result="$result$continued"
   echo "$t,${execs:-0},$secs,$rate,${rss:-},$seeds,$corpus,$result,$(clang++-14 --version | head -1 | sed 's/,//g'),$(date -u +%Y-%m-%d),$load,$jobs" >> "$csv"
   printf '%-9s %10s executions in %8.1f s (%s/s), %s\n' "$t" "${execs:-0}" "$secs" "$rate" "$result"
   [ "$status" -eq 0 ]

@@ -6,6 +6,9 @@
 # byte, tiny policies and a checkpoint, a two-column actions file). WORK_DIR/corpus gets the seeds
 # and what the run adds (WORK_DIR/seeds.txt lists the seeds); a crash, leak, timeout or slow input
 # is written to WORK_DIR/artifacts/ and the exit status is non-zero.
+# FUZZ_CONTINUE=1 keeps the corpus WORK_DIR/corpus of an earlier run (a long run continued in a
+# later sitting: libFuzzer's whole state is its corpus) and adds the seeds to it; otherwise the
+# work directory starts afresh.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
@@ -20,7 +23,11 @@ case $target in
   sweep)    seeds=("$root"/sweeps/*.yaml) ;;
   *) echo "run_fuzz.sh: unknown target '$target' (expected scenario, vehicle, mesh, actions, npz or sweep)" >&2; exit 2 ;;
 esac
-rm -rf "$work"
+if [ "${FUZZ_CONTINUE:-0}" = 1 ] && [ -d "$work/corpus" ]; then
+  rm -rf "$work/artifacts"
+else
+  rm -rf "$work"
+fi
 mkdir -p "$work/corpus" "$work/artifacts"
 cp "${seeds[@]}" "$work/corpus/"
 printf '%s\n' "${seeds[@]}" > "$work/seeds.txt"
