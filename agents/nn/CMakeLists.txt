@@ -1,6 +1,6 @@
 # Eigen neural-network core for the agents (float32 training, double for gradient checks).
 # Users include "nn/mlp.h" etc.; only Eigen is needed.
-add_library(docksim_nn STATIC
+add_library(docksim_nn
   activations.cpp
   adam.cpp
   allocator.cpp

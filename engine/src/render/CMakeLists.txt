@@ -19,7 +19,7 @@ if(NOT DOCKSIM_FONT_FILE)
 endif()
 message(STATUS "Renderer font: ${DOCKSIM_FONT_FILE}")
 
-add_library(docksim_render STATIC
+add_library(docksim_render
   annotation_draw.cpp
   camera.cpp
   osmesa_context.cpp
@@ -37,11 +37,11 @@ target_include_directories(docksim_render
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(docksim_render
   PUBLIC Eigen3::Eigen docksim_flags
-  PRIVATE PkgConfig::OSMESA PNG::PNG Freetype::Freetype)
+  PRIVATE docksim_core PkgConfig::OSMESA PNG::PNG Freetype::Freetype)
 
 # docksim_scene: figures of a scenario and its trajectories (CSV files, run directories) as
 # RenderScenes, and the snapshot writer. Reads scenarios through libdocksim; no GL here.
-add_library(docksim_scene STATIC
+add_library(docksim_scene
   figure_legend.cpp
   figure_time.cpp
   figure_video.cpp

@@ -6,7 +6,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
 find_package(GIF REQUIRED)
 
-add_library(docksim_video STATIC
+add_library(docksim_video
   gif_writer.cpp
   mp4_writer.cpp
   palette.cpp
@@ -17,4 +17,4 @@ target_include_directories(docksim_video
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(docksim_video
   PUBLIC docksim_render docksim_flags
-  PRIVATE docksim PkgConfig::LIBAV GIF::GIF)
+  PRIVATE docksim_core PkgConfig::LIBAV GIF::GIF)
