@@ -34,13 +34,13 @@ void BM_Simulator(benchmark::State& st, Mode mode, double physics_step) {
   Simulator sim(model);
   Vec6 e0 = Vec6::Zero();
   e0(2) = 2.0;
-  State s = sim.initial_state(e0, Vec6::Zero(), 1);
+  State s = sim.reset(e0, Vec6::Zero(), 1);
   std::int64_t k = 0;
   std::vector<std::vector<double>> cmds;
   for (int i = 0; i < 80; ++i) cmds.push_back(command_at(i));
   for (auto _ : st) {
     sim.step(s, cmds[static_cast<std::size_t>(k % 80)]);
-    if (++k % 240 == 0) s = sim.initial_state(e0, Vec6::Zero(), 1);  // keep the vehicle near its start
+    if (++k % 240 == 0) s = sim.reset(e0, Vec6::Zero(), 1);  // keep the vehicle near its start
   }
   st.counters["control_steps"] = benchmark::Counter(static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
   st.counters["substeps"] = benchmark::Counter(static_cast<double>(st.iterations() * model->substeps_per_control),

@@ -63,7 +63,7 @@ SoakResult soak(const std::string& file, double current, long steps, std::uint64
     for (double& x : a) x = uniform(rng, -1.0, 1.0);
     const StepResult out = env.step(a);
     const State& st = env.state();
-    const Vec6 e = eta(st), n = nu(st);
+    const Vec6 e = eta(st), n = nu(env.model(), st);
     const bool ok = finite(e) && finite(n) && std::isfinite(out.reward) &&
                     std::all_of(out.obs.begin(), out.obs.end(), [](float x) { return std::isfinite(x); });
     r.non_finite += !ok;

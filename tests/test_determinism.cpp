@@ -30,7 +30,7 @@ std::uint64_t run_hash(Mode mode) {
   Simulator sim(compile_model(test::deepleng(), c, sd));
   Vec6 e0;
   e0 << 1, 2, 3, 0.1, -0.05, 0.3;
-  State s = sim.initial_state(e0, Vec6::Zero(), 1234);
+  State s = sim.reset(e0, Vec6::Zero(), 1234);
   std::uint64_t h = 0xcbf29ce484222325ull, lcg = 99;
   std::vector<double> cmd(5);
   for (int k = 0; k < 120; ++k) {
@@ -39,7 +39,7 @@ std::uint64_t run_hash(Mode mode) {
       x = static_cast<double>(lcg >> 11) * 0x1.0p-52 - 1.0;
     }
     sim.step(s, cmd);
-    const Vec6 e = eta(s), n = nu(s);
+    const Vec6 e = eta(s), n = nu(sim.model(), s);
     h = fnv1a(h, e.data(), sizeof(double) * 6);
     h = fnv1a(h, n.data(), sizeof(double) * 6);
     h = fnv1a(h, s.rpm.data(), sizeof(double) * s.rpm.size());

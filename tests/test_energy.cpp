@@ -27,7 +27,7 @@ std::shared_ptr<const Model> make(const VehicleDef& v, Mode mode) {
 }
 
 double mechanical_energy(const Model& m, const State& s) {
-  const Vec6 n = nu(s);
+  const Vec6 n = nu(m, s);
   const double kinetic = 0.5 * n.dot((m.hydro.M_RB + m.hydro.M_A) * n);
   if (m.sim.mode == Mode::kPlanar) return kinetic;  // depth, roll and pitch are held
   const Mat3 R = s.body.q_WB.toRotationMatrix();
@@ -51,7 +51,7 @@ Worst run_states(const VehicleDef& v, Mode mode, int states, std::uint64_t seed)
     eta0 << 0, 0, 20, uniform(rng, -0.6, 0.6), uniform(rng, -0.6, 0.6), uniform(rng, -3.1, 3.1);
     nu0 << uniform(rng, -1.5, 1.5), uniform(rng, -0.8, 0.8), uniform(rng, -0.8, 0.8), uniform(rng, -1.0, 1.0),
         uniform(rng, -0.5, 0.5), uniform(rng, -0.5, 0.5);
-    State s = sim.initial_state(eta0, nu0, 1);
+    State s = sim.reset(eta0, nu0, 1);
     double e = mechanical_energy(*model, s);
     const double e0 = e;
     for (int step = 0; step < 20; ++step) {

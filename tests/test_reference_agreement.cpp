@@ -484,7 +484,7 @@ TEST_P(ReferenceAgreement, BulletPathMatchesRk4Reference) {
   // in yaw (the sway-yaw Munk moment, no fins) and in pitch, so a perfectly symmetric start
   // would leave the heading to amplified round-off (growing ~0.46/s) instead of to physics.
   const Vec6 eta0 = diag6(1.0, -2.0, 10.0, 0.05, -0.03, 0.4);
-  docksim::State s = simulator.initial_state(eta0, Vec6::Zero(), 1);
+  docksim::State s = simulator.reset(eta0, Vec6::Zero(), 1);
   RefState r = ref.initial_state(eta0, Vec6::Zero());
 
   double max_pos = 0.0, max_head = 0.0, max_att = 0.0, max_lin = 0.0, max_ang = 0.0;
@@ -499,7 +499,7 @@ TEST_P(ReferenceAgreement, BulletPathMatchesRk4Reference) {
     ASSERT_NEAR(s.t, r.t, 1e-9);
 
     const Vec6 e = docksim::eta(s);
-    const Vec6 n = docksim::nu(s);
+    const Vec6 n = docksim::nu(simulator.model(), s);
     const Vec6 er = ReferenceFossen::eta(r);
     const double dp = (e.head<3>() - r.p_W).norm();
     const double dpsi = std::abs(docksim::reference::wrap_pi(e(5) - er(5)));

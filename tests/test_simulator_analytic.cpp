@@ -39,11 +39,11 @@ TEST_P(SteadySurge, FullThrustReachesTheDampingBalance) {
   VehicleDef v = test::deepleng();
   if (GetParam() == Mode::kSixDof) v.r_BoG_B = v.r_BoB_B = Vec3::Zero();
   Simulator sim(make(v, GetParam()));
-  State s = sim.initial_state(pose(0, 0, 2, 0, 0, 0), Vec6::Zero(), 1);
+  State s = sim.reset(pose(0, 0, 2, 0, 0, 0), Vec6::Zero(), 1);
   const std::vector<double> cmd = {1, 0, 0, 0, 0};
   for (int k = 0; k < 240; ++k) sim.step(s, cmd);
   const double u_exact = steady_surge_speed(v, 0.00262 * 150 * 150);  // 1.29179 m/s
-  EXPECT_NEAR(nu(s)(0), u_exact, 1e-9);
+  EXPECT_NEAR(nu(sim.model(), s)(0), u_exact, 1e-9);
   EXPECT_NEAR(u_exact, 1.2918, 1e-4);
   EXPECT_NEAR(eta(s)(1), 0.0, 1e-9);
   EXPECT_NEAR(eta(s)(5), 0.0, 1e-9);
@@ -55,7 +55,7 @@ TEST(SimulatorAnalytic, FirstOrderRotorFollowsTheExponential) {
   VehicleDef v = test::deepleng();
   for (auto& t : v.thrusters) t.dynamics = {RotorDynamicsType::kFirstOrder, 0.4, 0, 0};
   Simulator sim(make(v, Mode::kPlanar));
-  State s = sim.initial_state(pose(0, 0, 2, 0, 0, 0), Vec6::Zero(), 1);
+  State s = sim.reset(pose(0, 0, 2, 0, 0, 0), Vec6::Zero(), 1);
   const std::vector<double> cmd = {1, -0.5, 0, 0, 0};
   for (int k = 1; k <= 10; ++k) {
     sim.step(s, cmd);
@@ -67,11 +67,11 @@ TEST(SimulatorAnalytic, FirstOrderRotorFollowsTheExponential) {
 TEST(SimulatorAnalytic, NeutrallyBuoyantBodyAtRestStaysAtRest) {
   Simulator sim(make(test::deepleng(), Mode::kSixDof));
   const Vec6 e0 = pose(1, -2, 5, 0, 0, 0.7);
-  State s = sim.initial_state(e0, Vec6::Zero(), 1);
+  State s = sim.reset(e0, Vec6::Zero(), 1);
   const std::vector<double> zero(5, 0.0);
   for (int k = 0; k < 120; ++k) sim.step(s, zero);
   EXPECT_LT((eta(s) - e0).norm(), 1e-12);
-  EXPECT_LT(nu(s).norm(), 1e-12);
+  EXPECT_LT(nu(sim.model(), s).norm(), 1e-12);
 }
 
 TEST(SimulatorAnalytic, BodyMovingWithTheCurrentFeelsNoDrag) {
@@ -85,11 +85,11 @@ TEST(SimulatorAnalytic, BodyMovingWithTheCurrentFeelsNoDrag) {
     const Mat3 R = quat_from_euler(0, 0, 0.7).toRotationMatrix();
     Vec6 nu0 = Vec6::Zero();
     nu0.head<3>() = R.transpose() * c.velocity_W;
-    State s = sim.initial_state(e0, nu0, 1);
+    State s = sim.reset(e0, nu0, 1);
     const std::vector<double> zero(5, 0.0);
     for (int k = 0; k < 120; ++k) sim.step(s, zero);
     EXPECT_LT((eta(s).head<3>() - (e0.head<3>() + 60.0 * c.velocity_W)).norm(), 1e-9) << to_string(mode);
-    EXPECT_LT((nu(s) - nu0).norm(), 1e-12) << to_string(mode);
+    EXPECT_LT((nu(sim.model(), s) - nu0).norm(), 1e-12) << to_string(mode);
     EXPECT_NEAR(eta(s)(5), 0.7, 1e-12);
   }
 }
@@ -104,7 +104,7 @@ TEST(SimulatorAnalytic, RollOscillatesWithTheMetacentricPeriod) {
   const double period = 2 * std::numbers::pi * std::sqrt(I_eff / (W * (zg - zb)));
   Simulator sim(make(v, Mode::kSixDof, {}, 0.02, 0.01));
   const double phi0 = 0.02;
-  State s = sim.initial_state(pose(0, 0, 5, phi0, 0, 0), Vec6::Zero(), 1);
+  State s = sim.reset(pose(0, 0, 5, phi0, 0, 0), Vec6::Zero(), 1);
   std::vector<double> crossings;  // downward zero crossings of roll
   double prev = phi0, prev_t = 0, peak = 0;
   const std::vector<double> zero(1, 0.0);
@@ -124,7 +124,7 @@ TEST(SimulatorAnalytic, RollOscillatesWithTheMetacentricPeriod) {
 
 TEST(SimulatorAnalytic, RestoringMomentRightsTheDampedVehicle) {
   Simulator sim(make(test::deepleng(), Mode::kSixDof));
-  State s = sim.initial_state(pose(0, 0, 2, 0.3, 0.1, 0), Vec6::Zero(), 1);
+  State s = sim.reset(pose(0, 0, 2, 0.3, 0.1, 0), Vec6::Zero(), 1);
   const std::vector<double> zero(5, 0.0);
   for (int k = 0; k < 240; ++k) sim.step(s, zero);
   EXPECT_LT(std::fabs(eta(s)(3)), 1e-3);
@@ -133,19 +133,19 @@ TEST(SimulatorAnalytic, RestoringMomentRightsTheDampedVehicle) {
 
 TEST(SimulatorAnalytic, PlanarModeKeepsDepthRollAndPitchExactly) {
   Simulator sim(make(test::deepleng(), Mode::kPlanar));
-  State s = sim.initial_state(pose(0, 0, 2, 0.4, 0.2, 0), Vec6::Zero(), 1);  // roll/pitch dropped
+  State s = sim.reset(pose(0, 0, 2, 0.4, 0.2, 0), Vec6::Zero(), 1);  // roll/pitch dropped
   const std::vector<double> cmd = {1, -1, 1, 1, 1};                           // vertical thrust ignored
   for (int k = 0; k < 120; ++k) sim.step(s, cmd);
   EXPECT_EQ(eta(s)(2), 2.0);
   EXPECT_EQ(eta(s)(3), 0.0);
   EXPECT_EQ(eta(s)(4), 0.0);
-  EXPECT_EQ(nu(s)(2), 0.0);
+  EXPECT_EQ(nu(sim.model(), s)(2), 0.0);
   EXPECT_GT(std::fabs(eta(s)(5)), 1.0);  // it did turn
 }
 
 TEST(SimulatorAnalytic, BadCommandsAreRejected) {
   Simulator sim(make(test::deepleng(), Mode::kPlanar));
-  State s = sim.initial_state(pose(0, 0, 2, 0, 0, 0), Vec6::Zero(), 1);
+  State s = sim.reset(pose(0, 0, 2, 0, 0, 0), Vec6::Zero(), 1);
   std::vector<double> cmd = {NAN, 0, 0, 0, 0};
   EXPECT_THROW(sim.step(s, cmd), std::invalid_argument);
   std::vector<double> short_cmd = {0, 0};
@@ -162,12 +162,12 @@ TEST(SimulatorAnalytic, RunawayStateIsReportedNotPropagated) {
   VehicleDef v = test::deepleng();
   v.damping.forward_speed_term = ForwardSpeedTerm::kSigned;
   Simulator sim(make(v, Mode::kPlanar));
-  State s = sim.initial_state(pose(0, 0, 2, 0, 0, 0), Vec6::Zero(), 1);
+  State s = sim.reset(pose(0, 0, 2, 0, 0, 0), Vec6::Zero(), 1);
   const std::vector<double> reverse = {-1, 0, 0, 0, 0};
   double u_at_5s = 0;
   for (int k = 0; k < 400 && s.status == SimStatus::kOk; ++k) {
     sim.step(s, reverse);
-    if (k == 9) u_at_5s = nu(s)(0);
+    if (k == 9) u_at_5s = nu(sim.model(), s)(0);
   }
   EXPECT_LT(u_at_5s, -3.0);  // facts.md: an independent integration reaches -3.9 m/s after 5 s
   EXPECT_EQ(s.status, SimStatus::kDiverged);

@@ -3,10 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <optional>
 
 #include "docksim/env.h"
 #include "docksim/kinematics.h"
+#include "docksim/simulator.h"
 #include "station/segment_triangle.h"
 #include "support/test_scenarios.h"
 
@@ -57,7 +59,7 @@ TEST_P(WallImpact, HullNeverPassesThroughAWallAtTopSpeed) {
   for (int k = 0; k < 60; ++k) {  // 30 s at full surge thrust
     const std::vector<double> full = {1.0, 0.0, 0.0};
     StepResult r = env.step(full);
-    top_speed = std::max(top_speed, nu(env.state())(0));
+    top_speed = std::max(top_speed, nu(env.model(), env.state())(0));
     const bool near = (s->station_mesh_W->bounds().exteriorDistance(env.state().body.p_W)) < 2.0;
     if (near) min_clearance = std::min(min_clearance, hull_clearance(env, mesh));
     contacts = r.info.contact.onsets;
@@ -104,6 +106,45 @@ TEST(Contacts, EventsCarryTimePointAndNormal) {
     }
   }
   EXPECT_TRUE(seen);
+}
+
+// An episode does not depend on the one before it: after an episode wedged in the funnel, one
+// that starts where it ended runs bit for bit as in a fresh simulator. (Simulator::reset drops
+// Bullet's cached contact points; with docksim's capsule contacts they happen not to change the
+// result today — the test passes without that too — so this guards any state a simulator carries
+// from one episode into the next: contact caches, the saved step, the free-water bounds.)
+TEST(Contacts, ResetForgetsTheLastEpisodesContacts) {
+  const ScenarioDef def = test::scenario_from_yaml(
+      "contact-reset.yaml", test::scenario_yaml("  workspace: {x: [-20, 20], y: [-20, 20]}\n"));
+  const std::shared_ptr<const Model> model = compile_scenario(def);
+  std::vector<double> push(model->vehicle.thrusters.size(), 0.0);
+  push[0] = 0.6;  // surge: into the funnel
+  push[1] = 0.4;  // and sideways, wedging it
+  Simulator used(model);
+  State s = used.reset(Vec6((Eigen::Matrix<double, 6, 1>() << -4.0, 0.3, 2, 0, 0, 0.15).finished()), Vec6::Zero(), 1);
+  int pressed = 0;
+  for (int k = 0; k < 60 && pressed < 10; ++k) {
+    used.step(s, push);
+    pressed += s.touching ? 1 : 0;
+  }
+  ASSERT_EQ(pressed, 10) << "the hull did not stay pressed against the back plate";
+  const Vec6 pressed_eta = eta(s);
+  auto run = [&](Simulator& sim) {
+    State st = sim.reset(pressed_eta, Vec6::Zero(), 1);
+    std::vector<double> bits;
+    for (int k = 0; k < 6; ++k) {
+      sim.step(st, push);
+      for (int i = 0; i < 3; ++i) bits.insert(bits.end(), {st.body.p_W(i), st.body.v_half_W(i), st.body.w_half_W(i)});
+      bits.push_back(st.contact_impulse);
+    }
+    EXPECT_GT(st.contact_impulse, 0.0) << "the compared episode is in contact";
+    return bits;
+  };
+  const std::vector<double> again = run(used);
+  Simulator fresh(model);
+  const std::vector<double> first = run(fresh);
+  ASSERT_EQ(again.size(), first.size());
+  EXPECT_EQ(std::memcmp(again.data(), first.data(), sizeof(double) * first.size()), 0);
 }
 
 // Continuous collision (speculative contacts, capsule_triangle.h): a hull held in the bore by a

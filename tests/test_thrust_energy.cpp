@@ -43,7 +43,7 @@ TEST_P(ThrustEnergy, ConstantThrustWorkIsForceTimesDistanceThroughTheWater) {
   eta0 << 0, 0, 2, 0, 0, 0.7;
   const Eigen::Matrix3d R_WB = Eigen::AngleAxisd(0.7, Vec3::UnitZ()).toRotationMatrix();
   nu0.head<3>() = R_WB.transpose() * GetParam().current_W;
-  State s = sim.initial_state(eta0, nu0, 1);
+  State s = sim.reset(eta0, nu0, 1);
   const std::vector<double> cmd = {1, 0, 0, 0, 0};
   const Vec3 p0 = s.body.p_W;
   for (int k = 0; k < 2; ++k) sim.step(s, cmd);
@@ -80,7 +80,7 @@ TEST(ThrustEnergy, ThrustAgainstTheMotionDoesNegativeWork) {
   nu0(0) = 1.0;
   Vec6 eta0 = Vec6::Zero();
   eta0(2) = 2;
-  State s = sim.initial_state(eta0, nu0, 1);
+  State s = sim.reset(eta0, nu0, 1);
   for (int k = 0; k < 2; ++k) sim.step(s, std::vector<double>{-1, 0, 0, 0, 0});
   EXPECT_LT(s.thrust_energy, 0.0);
   EXPECT_GT(s.thrust_impulse, 0.0);

@@ -79,7 +79,7 @@ class EnvCore {
   py::dict state() const {
     Busy busy(mu_);
     const State& s = env_.state();
-    const Vec6 e = eta(s), v = nu(s);
+    const Vec6 e = eta(s), v = nu(env_.model(), s);
     const Vec3 nose = env_.nose_rel_S();
     py::dict d;
     d["t"] = s.t;

@@ -84,18 +84,18 @@ int run_simulate(const SimulateOptions& o) {
                                                      "{:.3g} m; expected the whole hull below the surface, z > 0 down)",
                                                      hull_top_z(model->vehicle.hull, eta0.head<3>(), q)));
   }
-  State s = simulator.initial_state(eta0, nu0, o.seed);
+  State s = simulator.reset(eta0, nu0, o.seed);
 
   check_can_create(o.out, "--out");
   AtomicFile file(o.out);
   write_csv_header(file.out(), trajectory_columns(model->vehicle));
-  write_trajectory_values(file.out(), s);
+  write_trajectory_values(file.out(), simulator.model(), s);
   file.out() << '\n';
   bool surfaced = false;
   for (const auto& cmd : actions) {
     simulator.step(s, cmd);
     if (s.status != SimStatus::kOk) break;
-    write_trajectory_values(file.out(), s);
+    write_trajectory_values(file.out(), simulator.model(), s);
     file.out() << '\n';
     surfaced = hull_breaks_surface(model->vehicle.hull, s.body.p_W, s.body.q_WB);
     if (surfaced) break;  // the row where it happened is the last

@@ -30,7 +30,7 @@ void RunWriter::begin_episode(const DockingEnv& env, int index) {
 
 void RunWriter::write_row(const DockingEnv& env, const StepResult& r, std::span<const double> action) {
   auto& out = episode_file_->out();
-  write_trajectory_values(out, env.state());
+  write_trajectory_values(out, env.model(), env.state());
   for (std::size_t i = 0; i < n_actions_; ++i) out << ',' << format_double(action.empty() ? 0.0 : action[i]);
   const Vec3 nose = env.nose_rel_S();
   out << ',' << format_double(nose.x()) << ',' << format_double(nose.y()) << ',' << format_double(nose.z()) << ','

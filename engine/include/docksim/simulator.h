@@ -16,7 +16,7 @@
 // velocity at the substep start. docksim reads Bullet's velocity as the mid-substep velocity
 // v_{k+1/2}; the pre-tick callback reconstructs v_k = v_{k-1/2} + (h/2) a_{k-1}, evaluates the
 // acceleration a_k there, and Bullet's same update becomes the second-order leapfrog scheme
-// x_{k+1} = x_k + h v_{k+1/2}. nu(State) reports v_k at the step boundary.
+// x_{k+1} = x_k + h v_{k+1/2}. nu(Model, State) reports v_k at the step boundary.
 //
 // Free water. When the hull cannot touch any static body during a control step (its bounds
 // after every substep at least 5 cm from the bounds of every station cell, obstacle and the
@@ -44,9 +44,11 @@ class Simulator {
   Simulator(const Simulator&) = delete;
   Simulator& operator=(const Simulator&) = delete;
 
-  // A state at rest... or moving: pose eta0, body velocity nu0, rotors at rest, current at its
-  // initial value, current RNG seeded with seed. In planar mode roll, pitch, w, p, q are zeroed.
-  State initial_state(const Vec6& eta0, const Vec6& nu0, std::uint64_t seed) const;
+  // A new episode: the state at pose eta0 with body velocity nu0, rotors at rest, the current at
+  // its initial value and its RNG seeded with seed (in planar mode roll, pitch, w, p, q are
+  // zeroed); the physics world forgets its contacts of the last episode (Bullet's cached contact
+  // points), so an episode does not depend on what ran before it.
+  State reset(const Vec6& eta0, const Vec6& nu0, std::uint64_t seed);
 
   // Advances s by one control step with the normalised commands (one per thruster, clipped
   // to [-1, 1]; non-finite commands throw std::invalid_argument). A step whose state turns

@@ -17,6 +17,8 @@
 
 namespace docksim {
 
+struct Model;  // docksim/model.h
+
 enum class SimStatus { kOk, kDiverged };
 
 // The vehicle started touching the station (a new contact after none in the previous substep).
@@ -44,7 +46,6 @@ struct BodyState {
 
 struct State {
   double t = 0.0;                  // simulated time [s]
-  double physics_step = 0.0;       // substep h of the model that made this state [s]
   std::int64_t step = 0;           // control steps taken
   BodyState body;
   std::vector<double> commands;    // normalised thruster commands held this step, [-1, 1]
@@ -71,8 +72,9 @@ struct State {
   std::string warning;             // why status is not kOk
 };
 
-// Pose eta = [x y z phi theta psi] and body velocity nu = [u v w p q r] at time t.
+// Pose eta = [x y z phi theta psi] and body velocity nu = [u v w p q r] at time t (nu needs the
+// model's physics step: the state holds the leapfrog's mid-substep velocity, simulator.h).
 Vec6 eta(const State& s);
-Vec6 nu(const State& s);
+Vec6 nu(const Model& m, const State& s);
 
 }  // namespace docksim

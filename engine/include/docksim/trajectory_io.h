@@ -15,6 +15,6 @@ namespace docksim {
 std::vector<std::string> trajectory_columns(const VehicleDef& v);
 void write_csv_header(std::ostream& out, const std::vector<std::string>& columns);
 // Writes the trajectory_columns() values of s, without the newline.
-void write_trajectory_values(std::ostream& out, const State& s);
+void write_trajectory_values(std::ostream& out, const Model& m, const State& s);
 
 }  // namespace docksim

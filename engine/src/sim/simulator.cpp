@@ -92,11 +92,11 @@ Simulator::Simulator(std::shared_ptr<const Model> model)
 
 Simulator::~Simulator() = default;
 
-State Simulator::initial_state(const Vec6& eta0, const Vec6& nu0, std::uint64_t seed) const {
+State Simulator::reset(const Vec6& eta0, const Vec6& nu0, std::uint64_t seed) {
+  world_->clear_contacts();  // a new episode keeps no contact cache of the last one
   const Model& m = *model_;
   const bool planar = m.sim.mode == Mode::kPlanar;
   State s;
-  s.physics_step = m.sim.physics_step;
   const std::size_t n = m.vehicle.thrusters.size();
   s.commands.assign(n, 0.0);
   s.rpm.assign(n, 0.0);
@@ -135,7 +135,6 @@ void Simulator::step(State& s, std::span<const double> commands) {
   saved_ = s;
 
   world_->load(s.body);
-  if (s.step == 0 && s.t == 0.0) world_->clear_contacts();  // a fresh episode keeps no contact cache
   // Free water: the step without Bullet's world (free_motion.h, bit-identical to it) when the
   // hull cannot reach a static body; its result stands only if the hull's bounds over every
   // substep stayed clear of them, else the step is redone with Bullet from the saved state.

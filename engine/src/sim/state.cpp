@@ -1,6 +1,7 @@
 #include "docksim/state.h"
 
 #include "docksim/kinematics.h"
+#include "docksim/model.h"
 
 namespace docksim {
 
@@ -10,10 +11,10 @@ Vec6 eta(const State& s) {
   return e;
 }
 
-Vec6 nu(const State& s) {
+Vec6 nu(const Model& m, const State& s) {
   // Leapfrog: the velocity at the end of the last substep is the mid-substep velocity plus
   // half a substep of the last applied acceleration (simulator.h).
-  const double h = s.physics_step;
+  const double h = m.sim.physics_step;
   const Mat3 R = s.body.q_WB.toRotationMatrix();
   Vec6 n;
   n << R.transpose() * (s.body.v_half_W + 0.5 * h * s.body.a_W),

@@ -15,8 +15,8 @@ void write_csv_header(std::ostream& out, const std::vector<std::string>& columns
   out << '\n';
 }
 
-void write_trajectory_values(std::ostream& out, const State& s) {
-  const Vec6 e = eta(s), n = nu(s);
+void write_trajectory_values(std::ostream& out, const Model& m, const State& s) {
+  const Vec6 e = eta(s), n = nu(m, s);
   out << format_double(s.t);
   for (int i = 0; i < 6; ++i) out << ',' << format_double(e(i));
   for (int i = 0; i < 6; ++i) out << ',' << format_double(n(i));

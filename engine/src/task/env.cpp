@@ -175,7 +175,7 @@ StepResult DockingEnv::start(const Vec3& p_S, double yaw_S, std::uint64_t curren
   const Vec3 e = euler_from_quat(Quat(R_WB));
   Vec6 eta0;
   eta0 << frame_.to_world(p_S), e;
-  state_ = sim_->initial_state(eta0, Vec6::Zero(), current_seed);
+  state_ = sim_->reset(eta0, Vec6::Zero(), current_seed);
   success_->reset();
   info_.contact = ContactQuality{};
   info_.reason = EndReason::kNone;  // (not by step == 0 in observe: a first step can diverge)
@@ -204,7 +204,7 @@ StepResult DockingEnv::step(std::span<const double> action) {
   const Vec3 goal = dock.goal_S;
   const Vec3 e = euler_from_quat(Quat(frame_.R_WS.transpose() * state_.body.q_WB.toRotationMatrix()));
   const bool inside = in_docking_region(dock, rel + goal, mode);
-  const Vec6 n = nu(state_);
+  const Vec6 n = nu(*model_, state_);
   const double nose_speed = (n.head<3>() + n.tail<3>().cross(model_->vehicle.nose_B)).norm();
   const bool success = success_->update(dock.success, in_success_pose(dock, rel + goal, e(2), e(1), mode), nose_speed);
   bool left = false;
@@ -236,7 +236,7 @@ StepResult DockingEnv::step(std::span<const double> action) {
   in.nose_rel_S = rel;
   in.yaw = e(2);
   in.pitch = e(1);
-  in.nu = nu(state_);
+  in.nu = nu(*model_, state_);
   in.n_norm = n_norm_;
   in.thrust = thrust_act_;
   in.inside_region = inside;
@@ -255,7 +255,7 @@ StepResult DockingEnv::observe(double reward_value, bool terminated, bool trunca
   const bool six = mode == Mode::kSixDof;
   const Vec3 rel = nose_rel_S();
   const Vec3 e = euler_from_quat(Quat(frame_.R_WS.transpose() * state_.body.q_WB.toRotationMatrix()));
-  const Vec6 n = nu(state_);
+  const Vec6 n = nu(*model_, state_);
   StepResult out;
   out.obs.reserve(obs_space_.size());
   out.obs.push_back(static_cast<float>(rel.x()));
