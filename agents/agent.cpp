@@ -1,9 +1,9 @@
-#include "agent.h"
+#include "docksim/agents/agent.h"
 
 #include <limits>
 #include <stdexcept>
 
-#include "nn/serialize.h"
+#include "docksim/agents/nn/serialize.h"
 
 namespace docksim::agents {
 

@@ -1,4 +1,4 @@
-#include "archive.h"
+#include "docksim/agents/archive.h"
 
 #include <sstream>
 

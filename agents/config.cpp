@@ -1,4 +1,4 @@
-#include "config.h"
+#include "docksim/agents/config.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -109,6 +109,17 @@ std::string Domain::text() const {
 Domain at_least(double lo) { return Domain{lo}; }
 Domain positive() { return Domain{0.0, std::numeric_limits<double>::infinity(), true}; }
 Domain between(double lo, double hi, bool lo_open, bool hi_open) { return Domain{lo, hi, lo_open, hi_open}; }
+
+std::string activation_problem(const std::string& key, const std::string& activation) {
+  if (activation == "relu" || activation == "tanh") return "";
+  return fmt::format("{}: unknown activation (got '{}', expected relu or tanh)", key, activation);
+}
+
+std::string replay_batch_problem(const std::string& algo, std::int64_t batch_size, std::int64_t buffer_size) {
+  if (batch_size <= buffer_size) return "";
+  return fmt::format("{0}.batch_size: larger than the replay buffer (got {1}, expected <= {0}.buffer_size = {2})", algo,
+                     batch_size, buffer_size);
+}
 
 std::string value_problem(const ConfigField& f) {
   return std::visit(

@@ -1,4 +1,4 @@
-#include "data_parallel.h"
+#include "docksim/agents/data_parallel.h"
 
 namespace docksim::agents {
 

@@ -1,4 +1,4 @@
-#include "episode_json.h"
+#include "docksim/agents/episode_json.h"
 
 #include <cmath>
 #include <string>

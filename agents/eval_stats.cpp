@@ -1,10 +1,10 @@
-#include "eval_stats.h"
+#include "docksim/agents/eval_stats.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "nn/random.h"
+#include "docksim/agents/nn/random.h"
 
 namespace docksim::agents {
 

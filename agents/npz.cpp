@@ -1,4 +1,4 @@
-#include "npz.h"
+#include "docksim/agents/npz.h"
 
 #include <unistd.h>
 #include <zlib.h>

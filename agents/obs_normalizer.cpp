@@ -1,4 +1,4 @@
-#include "obs_normalizer.h"
+#include "docksim/agents/obs_normalizer.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "policy_controller.h"
+#include "docksim/agents/policy_controller.h"
 
 #include <cstdio>
 #include <filesystem>

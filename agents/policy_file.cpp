@@ -1,4 +1,4 @@
-#include "policy_file.h"
+#include "docksim/agents/policy_file.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,10 +7,10 @@
 
 #include <fmt/format.h>
 
-#include "algorithms.h"
+#include "docksim/agents/algorithms.h"
 #include "docksim/error.h"
-#include "npz.h"
-#include "sha256.h"
+#include "docksim/agents/npz.h"
+#include "docksim/agents/sha256.h"
 
 namespace docksim::agents {
 

@@ -1,4 +1,4 @@
-#include "policy_scenario.h"
+#include "docksim/agents/policy_scenario.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -7,7 +7,7 @@
 #include <fmt/format.h>
 
 #include "docksim/error.h"
-#include "sha256.h"
+#include "docksim/agents/sha256.h"
 
 namespace docksim::agents {
 

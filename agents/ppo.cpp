@@ -8,7 +8,7 @@
 //            L = -mean min(ρ A, clip(ρ, 1 ± ε) A) - c_ent H + c_vf mean (V(s) - R)²,  ρ = π/π_old
 //            one global gradient-norm clip over both networks, one Adam step.
 // The deterministic policy (evaluation, policy files) is clip(μ(s), -1, 1).
-#include "ppo.h"
+#include "docksim/agents/ppo.h"
 
 #include <algorithm>
 #include <array>
@@ -17,11 +17,29 @@
 
 #include <fmt/format.h>
 
-#include "nn/grad_clip.h"
-#include "nn/init.h"
-#include "nn/losses.h"
+#include "docksim/agents/nn/grad_clip.h"
+#include "docksim/agents/nn/init.h"
+#include "docksim/agents/nn/losses.h"
 
 namespace docksim::agents {
+
+std::string ppo_config_problem(const PpoConfig& c, bool runs) {
+  if (std::string p = activation_problem("ppo.activation", c.activation); !p.empty()) return p;
+  if (runs && c.batch_size > c.n_steps * c.num_envs)
+    return fmt::format("ppo.batch_size: larger than a rollout (got {}, expected <= ppo.n_steps x ppo.num_envs = {})",
+                       c.batch_size, c.n_steps * c.num_envs);
+  return "";
+}
+
+std::string ppo_split_for_ranks(PpoConfig& c, int ranks) {
+  if (c.n_steps % ranks != 0 || c.batch_size % ranks != 0)
+    return fmt::format("ppo.n_steps ({}) and ppo.batch_size ({}) must be divisible by the number of MPI ranks ({}): "
+                       "each rank collects n_steps / ranks steps per environment and takes batch_size / ranks samples "
+                       "of each minibatch", c.n_steps, c.batch_size, ranks);
+  c.n_steps /= ranks;
+  c.batch_size /= ranks;
+  return "";
+}
 
 ConfigFields ppo_fields(PpoConfig& c, const std::string& p) {
   return {

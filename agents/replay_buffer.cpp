@@ -1,4 +1,4 @@
-#include "replay_buffer.h"
+#include "docksim/agents/replay_buffer.h"
 
 #include <algorithm>
 

@@ -1,10 +1,10 @@
-#include "rliable_metrics.h"
+#include "docksim/agents/rliable_metrics.h"
 
 #include <algorithm>
 #include <stdexcept>
 
-#include "eval_stats.h"
-#include "nn/random.h"
+#include "docksim/agents/eval_stats.h"
+#include "docksim/agents/nn/random.h"
 
 namespace docksim::agents {
 

@@ -1,4 +1,4 @@
-#include "rollout.h"
+#include "docksim/agents/rollout.h"
 
 #include <algorithm>
 #include <cmath>

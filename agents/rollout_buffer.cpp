@@ -1,4 +1,4 @@
-#include "rollout_buffer.h"
+#include "docksim/agents/rollout_buffer.h"
 
 #include "docksim/error.h"
 

@@ -9,16 +9,21 @@
 //   5. actor        L = mean (α log π(ã|s) - min(Q1, Q2)(s, ã)), the same ε as in 1, updated critics
 //   6. targets      θ' ← τ θ + (1 - τ) θ'  every target_update_interval updates
 // The deterministic policy (evaluation, policy files) is a = tanh(μ(s)).
-#include "sac.h"
+#include "docksim/agents/sac.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "nn/init.h"
-#include "nn/losses.h"
-#include "nn/polyak.h"
+#include "docksim/agents/nn/init.h"
+#include "docksim/agents/nn/losses.h"
+#include "docksim/agents/nn/polyak.h"
 
 namespace docksim::agents {
+
+std::string sac_config_problem(const SacConfig& c, bool runs) {
+  if (std::string p = activation_problem("sac.activation", c.activation); !p.empty()) return p;
+  return runs ? replay_batch_problem("sac", c.batch_size, c.buffer_size) : "";
+}
 
 ConfigFields sac_fields(SacConfig& c, const std::string& p) {
   return {

@@ -7,16 +7,21 @@
 //   every policy_delay critic updates:                                          delayed updates
 //            actor  L = -mean Q1(s, π(s));   θ' ← τ θ + (1 - τ) θ' for π', Q1', Q2'
 // The same order of operations as SB3's TD3.train() and CleanRL's td3_continuous_action.py.
-#include "td3.h"
+#include "docksim/agents/td3.h"
 
 #include <algorithm>
 #include <limits>
 
-#include "nn/init.h"
-#include "nn/losses.h"
-#include "nn/polyak.h"
+#include "docksim/agents/nn/init.h"
+#include "docksim/agents/nn/losses.h"
+#include "docksim/agents/nn/polyak.h"
 
 namespace docksim::agents {
+
+std::string td3_config_problem(const Td3Config& c, bool runs) {
+  if (std::string p = activation_problem("td3.activation", c.activation); !p.empty()) return p;
+  return runs ? replay_batch_problem("td3", c.batch_size, c.buffer_size) : "";
+}
 
 ConfigFields td3_fields(Td3Config& c, const std::string& p) {
   return {

@@ -1,4 +1,4 @@
-#include "toy_env.h"
+#include "docksim/agents/toy_env.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 
 namespace docksim::agents {
 
-PointReachEnv::PointReachEnv(const PointReachDef& def) : def_(def), rng_(derive_seed(0, 7)), p_(def.dim, 0.0) {
+PointReachEnv::PointReachEnv(const PointReachDef& def) : def_(def), rng_(derive_seed(0, SeedStream::kToyEnv)), p_(def.dim, 0.0) {
   if (def.dim < 1 || def.dim > 2) throw std::invalid_argument("PointReachEnv: dim must be 1 or 2");
   const char* names[2] = {"x", "y"};
   for (int i = 0; i < def.dim; ++i) {
@@ -21,7 +21,7 @@ PointReachEnv::PointReachEnv(const PointReachDef& def) : def_(def), rng_(derive_
 }
 
 StepResult PointReachEnv::reset(std::optional<std::uint64_t> seed) {
-  if (seed) rng_.seed(derive_seed(*seed, 7));
+  if (seed) rng_.seed(derive_seed(*seed, SeedStream::kToyEnv));
   const double r = uniform(rng_, def_.start_min, def_.start_max);
   const double theta = uniform(rng_, 0.0, 2.0 * std::numbers::pi);
   if (def_.dim == 1) p_[0] = theta < std::numbers::pi ? r : -r;

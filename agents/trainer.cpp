@@ -1,4 +1,4 @@
-#include "trainer.h"
+#include "docksim/agents/trainer.h"
 
 #include <array>
 #include <chrono>
@@ -6,12 +6,14 @@
 #include <cstring>
 #include <deque>
 #include <filesystem>
+#include <cctype>
 #include <fstream>
 #include <limits>
 
 #include <fmt/format.h>
 
-#include "algorithms.h"
+#include "docksim/agents/algorithms.h"
+#include "docksim/agents/ppo.h"  // data parallel: the exchange at each rollout's end
 #include "docksim/csv_io.h"
 #include "docksim/error.h"
 #include "docksim/random.h"
@@ -32,9 +34,8 @@ ConfigFields run_fields(RunConfig& c) {
       {"train.recent_episodes", &t.recent_episodes, "episodes in the progress line's averages", between(1, 1e6)},
       {"train.threads", &t.threads, "worker threads (environments in parallel, twin critics side by side); results do not depend on it", between(1, 256)},
   };
-  for (auto& x : td3_fields(c.td3)) f.push_back(x);
-  for (auto& x : sac_fields(c.sac)) f.push_back(x);
-  for (auto& x : ppo_fields(c.ppo)) f.push_back(x);
+  for (const Algorithm& a : algorithms())
+    for (auto& x : a.fields(c.algorithm_configs.at(a.name))) f.push_back(x);
   return f;
 }
 
@@ -45,20 +46,10 @@ void check_run_config(const RunConfig& cfg) {
   };
   for (const ConfigField& f : run_fields(c))  // values set in code (Python, tests) as well as parsed ones
     if (const std::string problem = value_problem(f); !problem.empty()) fail(f.key, problem);
-  for (const auto& [key, name] : {std::pair{"td3.activation", &c.td3.activation}, {"sac.activation", &c.sac.activation},
-                                  {"ppo.activation", &c.ppo.activation}})
-    if (*name != "relu" && *name != "tanh") fail(key, fmt::format("unknown activation (got '{}', expected relu or tanh)", *name));
-  // Cross-field limits of the algorithm that runs.
-  const auto batch_le_buffer = [&](const char* algo, std::int64_t batch, std::int64_t buffer) {
-    if (batch > buffer)
-      fail(fmt::format("{}.batch_size", algo), fmt::format("larger than the replay buffer (got {}, expected <= {}.buffer_size = {})",
-                                                           batch, algo, buffer));
-  };
-  if (c.algo == "td3") batch_le_buffer("td3", c.td3.batch_size, c.td3.buffer_size);
-  if (c.algo == "sac") batch_le_buffer("sac", c.sac.batch_size, c.sac.buffer_size);
-  if (c.algo == "ppo" && c.ppo.batch_size > c.ppo.n_steps * c.ppo.num_envs)
-    fail("ppo.batch_size", fmt::format("larger than a rollout (got {}, expected <= ppo.n_steps x ppo.num_envs = {})",
-                                       c.ppo.batch_size, c.ppo.n_steps * c.ppo.num_envs));
+  // Each algorithm's own limits across its keys (those of the one that trains: all of them).
+  for (const Algorithm& a : algorithms())
+    if (const std::string problem = a.problem(c.algorithm_configs.at(a.name), a.name == c.algo); !problem.empty())
+      throw std::invalid_argument(problem);
 }
 
 nlohmann::json run_config_json(RunConfig c) {
@@ -80,7 +71,8 @@ RunConfig config_from(const nlohmann::json& j, const std::string& where) {
 }
 
 std::uint64_t episode_seed(std::uint64_t seed, int env, std::int64_t episode) {
-  return derive_seed(derive_seed(seed, 100 + static_cast<std::uint64_t>(env)), static_cast<std::uint64_t>(episode));
+  const auto stream = static_cast<std::uint64_t>(SeedStream::kTrainingEnvs) + static_cast<std::uint64_t>(env);
+  return derive_seed(derive_seed(seed, stream), static_cast<std::uint64_t>(episode));
 }
 
 // A training environment's current episode: enough to rebuild it by replay.
@@ -104,12 +96,30 @@ RunConfig read_run_config(const std::string& run_dir) {
 }
 
 std::unique_ptr<Agent> make_agent(const RunConfig& c, nn::Index D, nn::Index A, int rank) {
-  std::uint64_t seed = derive_seed(static_cast<std::uint64_t>(c.train.seed), 1);
+  std::uint64_t seed = derive_seed(static_cast<std::uint64_t>(c.train.seed), SeedStream::kAgent);
   if (rank > 0) seed = derive_seed(seed, static_cast<std::uint64_t>(rank));
-  if (c.algo == "td3") return std::make_unique<Td3Agent>(c.td3, D, A, seed);
-  if (c.algo == "sac") return std::make_unique<SacAgent>(c.sac, D, A, seed);
-  if (c.algo == "ppo") return std::make_unique<PpoAgent>(c.ppo, D, A, seed);
-  throw std::invalid_argument(fmt::format("unknown algorithm '{}' (expected {})", c.algo, algorithm_choices()));
+  return algorithm(c.algo).make_agent(c.algorithm_configs.at(c.algo), D, A, seed);
+}
+
+std::string data_parallel_algorithms() {
+  std::string s;
+  for (const Algorithm& a : algorithms())
+    if (a.split_for_ranks) {
+      std::string upper = a.name;
+      for (char& ch : upper) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+      s += (s.empty() ? "" : ", ") + upper;
+    }
+  return s;
+}
+
+void split_for_ranks(RunConfig& c, int ranks) {
+  const Algorithm& a = algorithm(c.algo);
+  if (!a.split_for_ranks)
+    throw std::invalid_argument(fmt::format("data-parallel training over {} MPI ranks is implemented for {} only "
+                                            "(got {}): train {} in one process, or run its seeds as a sweep",
+                                            ranks, data_parallel_algorithms(), c.algo, c.algo));
+  if (const std::string problem = a.split_for_ranks(c.algorithm_configs.at(c.algo), ranks); !problem.empty())
+    throw std::invalid_argument(problem);
 }
 
 EvalResult evaluate(TrainEnv& env, PolicyNet& policy, int episodes, std::uint64_t seed) {
@@ -153,19 +163,7 @@ TrainResult train(const RunConfig& cfg, const TrainOptions& o) {
   const int K = dp ? dp->size() : 1, rank = dp ? dp->rank() : 0;
   const bool writer = rank == 0;
   RunConfig local = cfg;  // what this rank's agent is built with
-  if (dp) {
-    if (cfg.algo != "ppo")
-      throw std::invalid_argument(fmt::format("data-parallel training over {} MPI ranks is implemented for PPO only "
-                                              "(got {}): train {} in one process, or run its seeds as a sweep",
-                                              K, cfg.algo, cfg.algo));
-    if (cfg.ppo.n_steps % K != 0 || cfg.ppo.batch_size % K != 0)
-      throw std::invalid_argument(fmt::format(
-          "ppo.n_steps ({}) and ppo.batch_size ({}) must be divisible by the number of MPI ranks ({}): each rank "
-          "collects n_steps / ranks steps per environment and takes batch_size / ranks samples of each minibatch",
-          cfg.ppo.n_steps, cfg.ppo.batch_size, K));
-    local.ppo.n_steps /= K;
-    local.ppo.batch_size /= K;
-  }
+  if (dp) split_for_ranks(local, K);
   ThreadPool pool(static_cast<int>(tc.threads));
 
   // ---- environments and agent -------------------------------------------------------------
@@ -319,7 +317,7 @@ TrainResult train(const RunConfig& cfg, const TrainOptions& o) {
   auto run_eval = [&](bool periodic) {
     const PolicyFile pf = export_policy();
     PolicyNet policy(pf);
-    last_eval = evaluate(*eval_env, policy, static_cast<int>(tc.eval_episodes), derive_seed(seed, 2));
+    last_eval = evaluate(*eval_env, policy, static_cast<int>(tc.eval_episodes), derive_seed(seed, SeedStream::kEvaluation));
     last_eval.step = step;
     const EvalResult& e = last_eval;
     if (periodic && (e.success_rate > best_success || (e.success_rate == best_success && e.mean_return > best_return))) {
@@ -372,7 +370,7 @@ TrainResult train(const RunConfig& cfg, const TrainOptions& o) {
   auto report = [&] {
     if (!o.on_progress || !writer) return;
     TrainProgress p{step, tc.steps, episodes, wall_before + elapsed(), sps(), 0, 0, last_eval.success_rate,
-                    cfg.algo == "td3" ? cfg.td3.learning_starts : cfg.algo == "sac" ? cfg.sac.learning_starts : 0};
+                    algorithm(cfg.algo).learning_starts(cfg.algorithm_configs.at(cfg.algo))};
     for (const auto& [r, s] : recent) {
       p.recent_return += r / static_cast<double>(recent.size());
       p.recent_success += s / static_cast<double>(recent.size());
@@ -472,7 +470,8 @@ TrainResult train(const RunConfig& cfg, const TrainOptions& o) {
       stop_pending = stop_pending || stop;
       stop = false;
       const std::int64_t iteration = step / (static_cast<std::int64_t>(N) * K);
-      if (iteration % local.ppo.n_steps == 0 || crossed(tc.checkpoint_every, before) || step >= tc.steps)
+      if (iteration % local.of<PpoConfig>().n_steps == 0 ||  // data parallel is PPO's (algorithms.cpp)
+          crossed(tc.checkpoint_every, before) || step >= tc.steps)
         stop = exchange_episodes();
     }
     // ---- the finished episodes, in environment order, are logged --------------------------

@@ -6,7 +6,7 @@
 #include <chrono>
 #include <string>
 
-#include "baseline/los_pid.h"
+#include "docksim/agents/baseline/los_pid.h"
 #include "docksim/vec_env.h"
 
 using namespace docksim;

@@ -12,11 +12,11 @@
 #include <filesystem>
 
 #include "docksim/scenario.h"
-#include "nn/allocator.h"
-#include "ppo.h"
-#include "sac.h"
-#include "td3.h"
-#include "trainer.h"
+#include "docksim/agents/nn/allocator.h"
+#include "docksim/agents/ppo.h"
+#include "docksim/agents/sac.h"
+#include "docksim/agents/td3.h"
+#include "docksim/agents/trainer.h"
 
 using namespace docksim;
 using namespace docksim::agents;

@@ -5,9 +5,9 @@
 // checked against the true current.
 #include <gtest/gtest.h>
 
-#include "baseline/current_observer.h"
-#include "baseline/los_pid.h"
-#include "rollout.h"
+#include "docksim/agents/baseline/current_observer.h"
+#include "docksim/agents/baseline/los_pid.h"
+#include "docksim/agents/rollout.h"
 #include "support/test_scenarios.h"
 
 using namespace docksim;

@@ -8,10 +8,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "baseline/los_pid.h"
+#include "docksim/agents/baseline/los_pid.h"
 #include "docksim/env.h"
 #include "docksim/free_surface.h"
-#include "rollout.h"
+#include "docksim/agents/rollout.h"
 #include "support/test_scenarios.h"
 
 using namespace docksim;

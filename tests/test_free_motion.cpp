@@ -6,7 +6,7 @@
 
 #include <cstring>
 
-#include "baseline/los_pid.h"
+#include "docksim/agents/baseline/los_pid.h"
 #include "docksim/env.h"
 #include "support/test_scenarios.h"
 

@@ -1,4 +1,4 @@
-#include "baseline/current_observer.h"
+#include "docksim/agents/baseline/current_observer.h"
 
 #include <algorithm>
 #include <cmath>

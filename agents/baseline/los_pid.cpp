@@ -1,4 +1,4 @@
-#include "baseline/los_pid.h"
+#include "docksim/agents/baseline/los_pid.h"
 
 #include <algorithm>
 #include <cmath>

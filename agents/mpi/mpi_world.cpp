@@ -1,4 +1,4 @@
-#include "mpi/mpi_world.h"
+#include "docksim/agents/mpi/mpi_world.h"
 
 #include <mpi.h>
 

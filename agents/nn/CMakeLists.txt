@@ -1,5 +1,5 @@
 # Eigen neural-network core for the agents (float32 training, double for gradient checks).
-# Users include "nn/mlp.h" etc.; only Eigen is needed.
+# Users include "docksim/agents/nn/mlp.h" etc. (headers in agents/include/docksim/agents/nn/); only Eigen is needed.
 add_library(docksim_nn
   activations.cpp
   adam.cpp
@@ -17,5 +17,5 @@ add_library(docksim_nn
   tanh_gaussian_policy.cpp
   tensor.cpp
 )
-target_include_directories(docksim_nn PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_include_directories(docksim_nn PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../include)
 target_link_libraries(docksim_nn PUBLIC Eigen3::Eigen docksim_flags)

@@ -1,4 +1,4 @@
-#include "nn/activations.h"
+#include "docksim/agents/nn/activations.h"
 
 namespace docksim::nn {
 

@@ -1,4 +1,4 @@
-#include "nn/adam.h"
+#include "docksim/agents/nn/adam.h"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "nn/allocator.h"
+#include "docksim/agents/nn/allocator.h"
 
 #include <cstdlib>  // defines __GLIBC__ on glibc
 #if defined(__GLIBC__)

@@ -1,4 +1,4 @@
-#include "nn/critic.h"
+#include "docksim/agents/nn/critic.h"
 
 namespace docksim::nn {
 

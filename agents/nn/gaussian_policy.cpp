@@ -1,4 +1,4 @@
-#include "nn/gaussian_policy.h"
+#include "docksim/agents/nn/gaussian_policy.h"
 
 #include <cmath>
 

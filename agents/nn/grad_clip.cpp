@@ -1,4 +1,4 @@
-#include "nn/grad_clip.h"
+#include "docksim/agents/nn/grad_clip.h"
 
 #include <cmath>
 

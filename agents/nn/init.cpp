@@ -1,4 +1,4 @@
-#include "nn/init.h"
+#include "docksim/agents/nn/init.h"
 
 #include <Eigen/QR>
 #include <cmath>

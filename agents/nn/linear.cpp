@@ -1,4 +1,4 @@
-#include "nn/linear.h"
+#include "docksim/agents/nn/linear.h"
 
 namespace docksim::nn {
 

@@ -1,4 +1,4 @@
-#include "nn/losses.h"
+#include "docksim/agents/nn/losses.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "nn/mlp.h"
+#include "docksim/agents/nn/mlp.h"
 
 namespace docksim::nn {
 

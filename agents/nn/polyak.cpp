@@ -1,4 +1,4 @@
-#include "nn/polyak.h"
+#include "docksim/agents/nn/polyak.h"
 
 namespace docksim::nn {
 

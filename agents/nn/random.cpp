@@ -1,4 +1,4 @@
-#include "nn/random.h"
+#include "docksim/agents/nn/random.h"
 
 #include <cmath>
 #include <numbers>

@@ -1,4 +1,4 @@
-#include "nn/serialize.h"
+#include "docksim/agents/nn/serialize.h"
 
 #include <unordered_map>
 

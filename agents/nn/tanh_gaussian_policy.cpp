@@ -1,10 +1,10 @@
-#include "nn/tanh_gaussian_policy.h"
+#include "docksim/agents/nn/tanh_gaussian_policy.h"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
-#include "nn/gaussian_policy.h"
+#include "docksim/agents/nn/gaussian_policy.h"
 
 namespace docksim::nn {
 

@@ -1,4 +1,4 @@
-#include "nn/tensor.h"
+#include "docksim/agents/nn/tensor.h"
 
 #include <string>
 

@@ -1,4 +1,4 @@
-#include "sweep/cell_claim.h"
+#include "docksim/agents/sweep/cell_claim.h"
 
 #include <cerrno>
 #include <chrono>

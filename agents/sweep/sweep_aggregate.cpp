@@ -1,4 +1,4 @@
-#include "sweep/sweep_aggregate.h"
+#include "docksim/agents/sweep/sweep_aggregate.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,9 +11,9 @@
 
 #include <fmt/format.h>
 
-#include "eval_stats.h"
-#include "rliable_metrics.h"
-#include "sweep/cell_claim.h"
+#include "docksim/agents/eval_stats.h"
+#include "docksim/agents/rliable_metrics.h"
+#include "docksim/agents/sweep/cell_claim.h"
 
 namespace docksim::sweep {
 

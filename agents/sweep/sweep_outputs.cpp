@@ -11,12 +11,12 @@
 #include <fmt/format.h>
 
 #include "docksim/csv_io.h"
-#include "episode_json.h"
-#include "npz.h"
-#include "sweep/cell_claim.h"
-#include "sweep/shell.h"
-#include "sweep/sweep_aggregate.h"
-#include "sweep/sweep_tables.h"
+#include "docksim/agents/episode_json.h"
+#include "docksim/agents/npz.h"
+#include "docksim/agents/sweep/cell_claim.h"
+#include "docksim/agents/sweep/shell.h"
+#include "docksim/agents/sweep/sweep_aggregate.h"
+#include "docksim/agents/sweep/sweep_tables.h"
 
 namespace docksim::sweep {
 

@@ -1,4 +1,4 @@
-#include "sweep/sweep_spec.h"
+#include "docksim/agents/sweep/sweep_spec.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -7,11 +7,11 @@
 
 #include <fmt/format.h>
 
-#include "algorithms.h"
+#include "docksim/agents/algorithms.h"
 #include "docksim/error.h"
 #include "docksim/scenario.h"
 #include "docksim/yaml_node.h"
-#include "trainer.h"
+#include "docksim/agents/trainer.h"
 
 namespace docksim::sweep {
 

@@ -1,4 +1,4 @@
-#include "sweep/sweep_status.h"
+#include "docksim/agents/sweep/sweep_status.h"
 
 #include <filesystem>
 #include <fstream>
@@ -6,7 +6,7 @@
 
 #include <fmt/format.h>
 
-#include "sweep/cell_claim.h"
+#include "docksim/agents/sweep/cell_claim.h"
 
 namespace docksim::sweep {
 

@@ -1,4 +1,4 @@
-#include "sweep/sweep_tables.h"
+#include "docksim/agents/sweep/sweep_tables.h"
 
 #include <cmath>
 

@@ -1,6 +1,6 @@
-// docksim Python extension — the C++ controllers: a trained policy file (agents/policy_file.h
+// docksim Python extension — the C++ controllers: a trained policy file (agents/include/docksim/agents/policy_file.h
 // PolicyNet, what `docksim run --controller POLICY.npz` runs) and the classical baseline
-// (agents/baseline/los_pid.h). Both give exactly the commands the CLI would.
+// (agents/include/docksim/agents/baseline/los_pid.h). Both give exactly the commands the CLI would.
 #include <pybind11/stl.h>
 
 #include <cmath>
@@ -10,10 +10,10 @@
 
 #include <fmt/format.h>
 
-#include "baseline/los_pid.h"
+#include "docksim/agents/baseline/los_pid.h"
 #include "bindings.h"
 #include "convert.h"
-#include "policy_file.h"
+#include "docksim/agents/policy_file.h"
 
 namespace docksim::python {
 

@@ -16,6 +16,7 @@ gtest_discover_tests(docksim_nn_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS uni
 # The RL algorithms, buffers, trainer, policy files and CLI (agents/*.cpp, docksim train/eval).
 # Learning tests train on the toy point-reach task with small networks (seconds in Release).
 add_executable(docksim_rl_tests
+  test_algorithms.cpp
   test_policy_file.cpp
   test_rl_components.cpp
   test_rl_learning.cpp

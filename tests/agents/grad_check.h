@@ -30,7 +30,7 @@
 #include <string>
 #include <vector>
 
-#include "nn/tensor.h"
+#include "docksim/agents/nn/tensor.h"
 
 namespace docksim::nn::testing {
 

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <cstdint>
 
-#include "nn/mlp.h"
-#include "nn/random.h"
+#include "docksim/agents/nn/mlp.h"
+#include "docksim/agents/nn/random.h"
 
 namespace docksim::nn::testing {
 

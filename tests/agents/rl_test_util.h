@@ -8,8 +8,11 @@
 #include <sstream>
 #include <string>
 
-#include "toy_env.h"
-#include "trainer.h"
+#include "docksim/agents/toy_env.h"
+#include "docksim/agents/trainer.h"
+#include "docksim/agents/ppo.h"
+#include "docksim/agents/sac.h"
+#include "docksim/agents/td3.h"
 
 namespace docksim::agents::testing {
 
@@ -47,16 +50,16 @@ inline RunConfig small_config(const std::string& algo, std::int64_t steps, std::
   c.train.eval_every = 0;
   c.train.eval_episodes = 20;
   c.train.checkpoint_every = 0;
-  c.td3.hidden_sizes = {64, 64};
-  c.td3.batch_size = 64;
-  c.td3.learning_starts = 300;
-  c.sac.hidden_sizes = {64, 64};
-  c.sac.batch_size = 64;
-  c.sac.learning_starts = 300;
-  c.ppo.hidden_sizes = {64, 64};
-  c.ppo.n_steps = 256;
-  c.ppo.batch_size = 64;
-  c.ppo.num_envs = 2;
+  c.of<Td3Config>().hidden_sizes = {64, 64};
+  c.of<Td3Config>().batch_size = 64;
+  c.of<Td3Config>().learning_starts = 300;
+  c.of<SacConfig>().hidden_sizes = {64, 64};
+  c.of<SacConfig>().batch_size = 64;
+  c.of<SacConfig>().learning_starts = 300;
+  c.of<PpoConfig>().hidden_sizes = {64, 64};
+  c.of<PpoConfig>().n_steps = 256;
+  c.of<PpoConfig>().batch_size = 64;
+  c.of<PpoConfig>().num_envs = 2;
   return c;
 }
 

@@ -15,12 +15,12 @@
 #include <cstdlib>
 #include <vector>
 
-#include "nn/adam.h"
-#include "nn/allocator.h"
-#include "nn/grad_clip.h"
-#include "nn/init.h"
-#include "nn/losses.h"
-#include "nn/polyak.h"
+#include "docksim/agents/nn/adam.h"
+#include "docksim/agents/nn/allocator.h"
+#include "docksim/agents/nn/grad_clip.h"
+#include "docksim/agents/nn/init.h"
+#include "docksim/agents/nn/losses.h"
+#include "docksim/agents/nn/polyak.h"
 #include "nn_test_util.h"
 
 #if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)

@@ -8,9 +8,9 @@
 
 #include "grad_check.h"
 #include "nn_test_util.h"
-#include "nn/gaussian_policy.h"
-#include "nn/init.h"
-#include "nn/tanh_gaussian_policy.h"
+#include "docksim/agents/nn/gaussian_policy.h"
+#include "docksim/agents/nn/init.h"
+#include "docksim/agents/nn/tanh_gaussian_policy.h"
 
 namespace docksim::nn {
 namespace {

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "nn/init.h"
-#include "nn/random.h"
+#include "docksim/agents/nn/init.h"
+#include "docksim/agents/nn/random.h"
 
 namespace docksim::nn {
 namespace {

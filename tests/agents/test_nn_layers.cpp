@@ -4,9 +4,9 @@
 
 #include "grad_check.h"
 #include "nn_test_util.h"
-#include "nn/init.h"
-#include "nn/linear.h"
-#include "nn/mlp.h"
+#include "docksim/agents/nn/init.h"
+#include "docksim/agents/nn/linear.h"
+#include "docksim/agents/nn/mlp.h"
 
 namespace docksim::nn {
 namespace {

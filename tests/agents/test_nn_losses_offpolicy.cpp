@@ -6,8 +6,8 @@
 #include <numbers>
 
 #include "grad_check.h"
-#include "nn/init.h"
-#include "nn/losses.h"
+#include "docksim/agents/nn/init.h"
+#include "docksim/agents/nn/losses.h"
 #include "nn_test_util.h"
 
 namespace docksim::nn {

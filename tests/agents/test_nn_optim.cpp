@@ -3,10 +3,10 @@
 
 #include <cmath>
 
-#include "nn/adam.h"
-#include "nn/grad_clip.h"
-#include "nn/polyak.h"
-#include "nn/serialize.h"
+#include "docksim/agents/nn/adam.h"
+#include "docksim/agents/nn/grad_clip.h"
+#include "docksim/agents/nn/polyak.h"
+#include "docksim/agents/nn/serialize.h"
 
 namespace docksim::nn {
 namespace {

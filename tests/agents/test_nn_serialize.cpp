@@ -1,11 +1,11 @@
 // Parameters to and from named tensors and flat vectors; shape mismatches say exactly what.
 #include <gtest/gtest.h>
 
-#include "nn/critic.h"
-#include "nn/gaussian_policy.h"
-#include "nn/init.h"
-#include "nn/serialize.h"
-#include "nn/tanh_gaussian_policy.h"
+#include "docksim/agents/nn/critic.h"
+#include "docksim/agents/nn/gaussian_policy.h"
+#include "docksim/agents/nn/init.h"
+#include "docksim/agents/nn/serialize.h"
+#include "docksim/agents/nn/tanh_gaussian_policy.h"
 
 namespace docksim::nn {
 namespace {

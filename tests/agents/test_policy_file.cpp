@@ -12,7 +12,7 @@
 
 #include "docksim/error.h"
 #include "docksim/scenario.h"
-#include "policy_controller.h"
+#include "docksim/agents/policy_controller.h"
 #include "rl_test_util.h"
 
 namespace docksim::agents {

@@ -17,7 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "archive.h"
+#include "docksim/agents/archive.h"
 #include "rl_test_util.h"
 
 namespace docksim::agents {

@@ -7,13 +7,15 @@
 #include <fstream>
 
 #include "docksim/error.h"
-#include "eval_stats.h"
-#include "npz.h"
-#include "obs_normalizer.h"
-#include "replay_buffer.h"
+#include "docksim/agents/eval_stats.h"
+#include "docksim/agents/npz.h"
+#include "docksim/agents/obs_normalizer.h"
+#include "docksim/agents/replay_buffer.h"
 #include "rl_test_util.h"
-#include "rollout_buffer.h"
-#include "sha256.h"
+#include "docksim/agents/rollout_buffer.h"
+#include "docksim/agents/sha256.h"
+#include "docksim/agents/sac.h"
+#include "docksim/agents/td3.h"
 
 namespace docksim::agents {
 namespace {
@@ -139,10 +141,10 @@ TEST(RlConfig, YamlSetAndErrors) {
   apply_yaml_file(f, dir / "c.yaml", {"algo"});
   EXPECT_EQ(yaml_top_level(dir / "c.yaml", "algo"), "sac");
   EXPECT_EQ(c.train.steps, 20000);
-  EXPECT_EQ(c.sac.hidden_sizes, (std::vector<std::int64_t>{64, 32}));
-  EXPECT_FALSE(c.sac.auto_entropy);
+  EXPECT_EQ(c.of<SacConfig>().hidden_sizes, (std::vector<std::int64_t>{64, 32}));
+  EXPECT_FALSE(c.of<SacConfig>().auto_entropy);
   apply_assignment(f, "td3.learning_rate=3e-4");
-  EXPECT_EQ(c.td3.learning_rate, 3e-4);
+  EXPECT_EQ(c.of<Td3Config>().learning_rate, 3e-4);
   try {
     apply_assignment(f, "td3.learning_rat=1");
     ADD_FAILURE();

@@ -1,4 +1,4 @@
-// Each algorithm learns the toy point-reach task (agents/toy_env.h, 2-D, seeded) with small
+// Each algorithm learns the toy point-reach task (agents/include/docksim/agents/toy_env.h, 2-D, seeded) with small
 // [64, 64] networks: the final deterministic evaluation (20 episodes) must dock at the stated
 // rate within the stated step budget. Budgets are a few times what the seed needs, so the tests
 // are not brittle, and small enough for the sanitizer build.

@@ -11,6 +11,9 @@
 #include "docksim/error.h"
 #include "docksim/scenario.h"
 #include "rl_test_util.h"
+#include "docksim/agents/ppo.h"
+#include "docksim/agents/sac.h"
+#include "docksim/agents/td3.h"
 
 namespace docksim::agents {
 namespace {
@@ -50,8 +53,8 @@ void expect_same_runs(const std::string& a, const std::string& b) {
 // Resume does not need learning: smaller networks than the learning tests, for the sanitizers.
 RunConfig tiny_config(const std::string& algo, std::int64_t steps, std::int64_t seed = 0) {
   RunConfig c = small_config(algo, steps, seed);
-  c.td3.hidden_sizes = c.sac.hidden_sizes = c.ppo.hidden_sizes = {32};
-  c.td3.batch_size = c.sac.batch_size = 32;
+  c.of<Td3Config>().hidden_sizes = c.of<SacConfig>().hidden_sizes = c.of<PpoConfig>().hidden_sizes = {32};
+  c.of<Td3Config>().batch_size = c.of<SacConfig>().batch_size = 32;
   return c;
 }
 
@@ -79,7 +82,7 @@ TEST(RlThreads, OneAndTwoThreadsTrainTheSameRun) {
   for (const char* algo : {"td3", "sac", "ppo"}) {
     TempDir a("one"), b("two");
     RunConfig c = tiny_config(algo, 600, 4);
-    c.ppo.num_envs = 4;
+    c.of<PpoConfig>().num_envs = 4;
     c.train.eval_every = 300;
     c.train.eval_episodes = 2;
     c.train.threads = 1;
@@ -146,7 +149,7 @@ TEST(RlResume, RefusesAChangedConfigurationAndAMissingCheckpoint) {
   TempDir dir("cfg");
   RunConfig c = small_config("td3", 400);
   train_toy(c, dir.str());
-  c.td3.batch_size = 32;
+  c.of<Td3Config>().batch_size = 32;
   c.train.steps = 800;  // steps may change, batch_size may not
   try {
     train_toy(c, dir.str(), true);
@@ -188,9 +191,9 @@ TEST(RlResume, DockingEpisodesReplayBitForBitInAUsedOrFreshEnvironment) {
 TEST(RlResume, Td3OnThePaperTaskResumesMidEpisodeBitIdentically) {
   TempDir a("a"), b("b");
   RunConfig c = small_config("td3", 240);
-  c.td3.hidden_sizes = {16};
-  c.td3.batch_size = 16;
-  c.td3.learning_starts = 50;
+  c.of<Td3Config>().hidden_sizes = {16};
+  c.of<Td3Config>().batch_size = 16;
+  c.of<Td3Config>().learning_starts = 50;
   c.train.checkpoint_every = 120;
   c.train.eval_every = 0;
   c.train.eval_episodes = 1;

@@ -8,9 +8,9 @@
 #include <gtest/gtest.h>
 
 #include "docksim/scenario.h"
-#include "policy_controller.h"
-#include "rollout.h"
-#include "sha256.h"
+#include "docksim/agents/policy_controller.h"
+#include "docksim/agents/rollout.h"
+#include "docksim/agents/sha256.h"
 
 namespace docksim::agents {
 namespace {

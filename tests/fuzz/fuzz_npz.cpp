@@ -5,9 +5,9 @@
 #include <cstdint>
 #include <string>
 
-#include "archive.h"
+#include "docksim/agents/archive.h"
 #include "docksim/error.h"
-#include "policy_file.h"
+#include "docksim/agents/policy_file.h"
 #include "fuzz_input.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

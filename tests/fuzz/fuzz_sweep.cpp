@@ -9,7 +9,7 @@
 
 #include "docksim/error.h"
 #include "fuzz_input.h"
-#include "sweep/sweep_spec.h"
+#include "docksim/agents/sweep/sweep_spec.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string path = docksim::fuzz::write_input("sweeps/fuzz.yaml", data, size);

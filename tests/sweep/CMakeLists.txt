@@ -1,4 +1,4 @@
-# Sweeps (agents/sweep/), rliable's metrics (agents/rliable_metrics.h), data-parallel PPO over
+# Sweeps (agents/sweep/), rliable's metrics (agents/include/docksim/agents/rliable_metrics.h), data-parallel PPO over
 # MPI (agents/mpi/), and docksim sweep on its three executors. Labels: unit, cli, mpi (mpirun -n 2
 # on this machine), slurm (a one-node Slurm cluster started by the test fixture).
 # With DOCKSIM_REQUIRE_CLUSTER_TESTS=1 in the environment (.ci/run) a missing mpirun or Slurm

@@ -1,4 +1,4 @@
-// Cell claims (agents/sweep/cell_claim.h) between real processes: a held claim cannot be
+// Cell claims (agents/include/docksim/agents/sweep/cell_claim.h) between real processes: a held claim cannot be
 // taken, claim_holder says who holds it, the kernel releases it when the holder is killed (no
 // stale claim), a child that inherited the claim keeps it after its parent is killed, and a cell
 // is done only with a complete evaluation JSON.
@@ -13,7 +13,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "sweep/cell_claim.h"
+#include "docksim/agents/sweep/cell_claim.h"
 
 namespace docksim::sweep {
 namespace {

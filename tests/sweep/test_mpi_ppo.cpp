@@ -1,4 +1,4 @@
-// Data-parallel PPO over MPI (agents/data_parallel.h, ppo.h, trainer.h), run by CTest as
+// Data-parallel PPO over MPI (agents/include/docksim/agents/data_parallel.h, ppo.h, trainer.h), run by CTest as
 // `mpirun -n 2 docksim_mpi_tests`: every rank steps its own environments, yet after every update
 // the parameters, the optimiser state and the merged observation and return statistics are
 // bit-identical on all ranks; the averaged update differs from what rank 0 would learn alone; the trainer's run
@@ -9,9 +9,10 @@
 #include <fstream>
 #include <sstream>
 
-#include "mpi/mpi_world.h"
-#include "toy_env.h"
-#include "trainer.h"
+#include "docksim/agents/mpi/mpi_world.h"
+#include "docksim/agents/toy_env.h"
+#include "docksim/agents/trainer.h"
+#include "docksim/agents/ppo.h"
 
 namespace docksim::agents {
 namespace {
@@ -126,9 +127,9 @@ TEST(MpiPpo, TrainerRunOverRanksResumesBitIdentically) {
       (fs::temp_directory_path() / ("docksim_mpi_ppo_" + std::to_string(::getpid()))).string());
   RunConfig c;
   c.algo = "ppo";
-  c.ppo = small_ppo();
-  c.ppo.n_steps = 64;     // 32 per rank
-  c.ppo.batch_size = 16;  // 8 per rank
+  c.of<PpoConfig>() = small_ppo();
+  c.of<PpoConfig>().n_steps = 64;     // 32 per rank
+  c.of<PpoConfig>().batch_size = 16;  // 8 per rank
   c.train.eval_every = 0;
   c.train.eval_episodes = 3;
   c.train.checkpoint_every = 0;

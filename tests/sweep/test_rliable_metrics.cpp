@@ -1,10 +1,10 @@
-// rliable's aggregate metrics (agents/rliable_metrics.h) on score matrices small enough to
+// rliable's aggregate metrics (agents/include/docksim/agents/rliable_metrics.h) on score matrices small enough to
 // compute by hand, and the stratified bootstrap: it resamples runs within each task (a matrix
 // whose tasks are constant has no uncertainty, however different the tasks), it is seeded, and
 // its interval brackets the point estimate.
 #include <gtest/gtest.h>
 
-#include "rliable_metrics.h"
+#include "docksim/agents/rliable_metrics.h"
 
 namespace docksim::agents {
 namespace {

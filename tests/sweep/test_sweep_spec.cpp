@@ -1,4 +1,4 @@
-// Sweep files (agents/sweep/sweep_spec.h): the grid and its cells (numbered seed first, named
+// Sweep files (agents/include/docksim/agents/sweep/sweep_spec.h): the grid and its cells (numbered seed first, named
 // scenario/algo/config/seed_k), config sets with {algo} files, the docksim train / eval command
 // lines, and every bad input as one LoadError "file:line:col: key: problem".
 #include <gtest/gtest.h>
@@ -7,7 +7,7 @@
 #include <fstream>
 
 #include "docksim/error.h"
-#include "sweep/sweep_spec.h"
+#include "docksim/agents/sweep/sweep_spec.h"
 
 namespace docksim::sweep {
 namespace {

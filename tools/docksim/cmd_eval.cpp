@@ -4,7 +4,7 @@
 // Per policy: docked, success rate, mean steps to goal over docked episodes, return mean ± std,
 // thrust impulse and energy (docs/outputs.md has every field of the JSON). Over several
 // policies (seeds): the interquartile mean of each per-run figure with a 95% bootstrap
-// confidence interval (agents/eval_stats.h, rliable style). Writes eval.json and eval.md
+// confidence interval (agents/include/docksim/agents/eval_stats.h, rliable style). Writes eval.json and eval.md
 // (paper protocol; eval_full.json / eval_full.md for the full one) into each run directory
 // (an earlier evaluation's are replaced only with --force), and the aggregate into --out
 // (default: the directory of seed_* runs given).
@@ -23,12 +23,12 @@
 #include "docksim/error.h"
 #include "docksim/output_dir.h"
 #include "docksim/scenario.h"
-#include "episode_json.h"
-#include "eval_stats.h"
+#include "docksim/agents/episode_json.h"
+#include "docksim/agents/eval_stats.h"
 #include "controllers.h"
-#include "policy_file.h"
-#include "policy_scenario.h"
-#include "rollout.h"
+#include "docksim/agents/policy_file.h"
+#include "docksim/agents/policy_scenario.h"
+#include "docksim/agents/rollout.h"
 
 namespace docksim::cli {
 

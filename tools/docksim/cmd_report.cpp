@@ -21,7 +21,7 @@
 #include "docksim/error.h"
 #include "docksim/output_dir.h"
 #include "docksim/scene_builder.h"
-#include "episode_json.h"
+#include "docksim/agents/episode_json.h"
 #include "report_learning.h"
 #include "report_timeseries.h"
 

@@ -13,7 +13,7 @@
 #include "docksim/figure_video.h"
 #include "docksim/scene_builder.h"
 #include "progress.h"
-#include "rollout.h"
+#include "docksim/agents/rollout.h"
 #include "run_writer.h"
 
 namespace docksim::cli {

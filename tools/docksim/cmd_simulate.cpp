@@ -66,7 +66,7 @@ int run_simulate(const SimulateOptions& o) {
   Vec6 eta0, nu0 = Vec6::Zero();
   for (int i = 0; i < 6; ++i) eta0(i) = o.start[static_cast<std::size_t>(i)];
   if (scenario && !o.start_given) {  // the scenario's first spawn (what `docksim run` starts from)
-    Rng rng(derive_seed(o.seed_given ? o.seed : scenario->seed, 2));
+    Rng rng(derive_seed(o.seed_given ? o.seed : scenario->seed, SeedStream::kSpawns));
     const Spawn sp = draw_spawn(scenario->task.spawn, scenario->station.docking.goal_S, sim.mode, rng);
     const StationFrame f = station_frame(scenario->station);
     eta0 << f.to_world(sp.p_S), euler_from_quat(Quat(f.R_WS * quat_from_euler(0, 0, sp.yaw_S).toRotationMatrix()));

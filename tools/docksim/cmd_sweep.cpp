@@ -20,12 +20,12 @@
 #include "data_dir.h"
 #include "docksim/error.h"
 #include "docksim/output_dir.h"
-#include "mpi/mpi_launch.h"
+#include "docksim/agents/mpi/mpi_launch.h"
 #include "mpi_support.h"
 #include "subprocess.h"
-#include "sweep/cell_claim.h"
-#include "sweep/sweep_aggregate.h"
-#include "sweep/sweep_status.h"
+#include "docksim/agents/sweep/cell_claim.h"
+#include "docksim/agents/sweep/sweep_aggregate.h"
+#include "docksim/agents/sweep/sweep_status.h"
 #include "sweep_run.h"
 
 namespace docksim::cli {

@@ -3,7 +3,7 @@
 // trainer.h) → --config FILE (YAML) → --set key=value ... → --algo/--steps/--seed.
 // With --resume the recorded configuration is the starting point instead of the defaults, and
 // only train.steps may end up different.
-// Under mpirun (PPO only): data-parallel training over the ranks (agents/trainer.h), rank 0
+// Under mpirun (PPO only): data-parallel training over the ranks (agents/include/docksim/agents/trainer.h), rank 0
 // printing and writing. SIGINT/SIGTERM stop the run with a checkpoint (a second Ctrl-C quits at
 // once; SIGTERM again only repeats the request: Slurm and a sweep cell may both send it).
 #include <atomic>
@@ -19,19 +19,19 @@
 
 #include <fmt/format.h>
 
-#include "algorithms.h"
+#include "docksim/agents/algorithms.h"
 #include "commands.h"
 #include "data_dir.h"
 #include "docksim/error.h"
 #include "docksim/output_dir.h"
-#include "mpi/mpi_launch.h"
+#include "docksim/agents/mpi/mpi_launch.h"
 #include "mpi_support.h"
 #include "docksim/scenario.h"
-#include "nn/allocator.h"
+#include "docksim/agents/nn/allocator.h"
 #include "progress.h"
-#include "sha256.h"
-#include "train_env.h"
-#include "trainer.h"
+#include "docksim/agents/sha256.h"
+#include "docksim/agents/train_env.h"
+#include "docksim/agents/trainer.h"
 
 namespace docksim::cli {
 
@@ -126,13 +126,13 @@ int train(const TrainOptions& o) {
   // ---- under mpirun: data-parallel PPO (checked here, before MPI starts) ---------------------
   const int ranks = mpi::launched_size();
   if (ranks > 1) {
-    if (cfg.algo != "ppo")
+    if (!agents::algorithm(cfg.algo).split_for_ranks)
       throw std::invalid_argument(fmt::format("--algo {}: data-parallel training over MPI ranks ({} here) is "
-                                              "implemented for PPO only; train {} without mpirun, or run its seeds "
-                                              "as a sweep (docksim sweep --executor mpi)", cfg.algo, ranks, cfg.algo));
-    if (cfg.ppo.n_steps % ranks != 0 || cfg.ppo.batch_size % ranks != 0)
-      throw std::invalid_argument(fmt::format("ppo.n_steps ({}) and ppo.batch_size ({}) must be divisible by the "
-                                              "number of MPI ranks ({})", cfg.ppo.n_steps, cfg.ppo.batch_size, ranks));
+                                              "implemented for {} only; train {} without mpirun, or run its seeds "
+                                              "as a sweep (docksim sweep --executor mpi)", cfg.algo, ranks,
+                                              agents::data_parallel_algorithms(), cfg.algo));
+    agents::RunConfig share = cfg;
+    agents::split_for_ranks(share, ranks);  // throws if its keys do not divide by the ranks
   }
   const std::unique_ptr<agents::DataParallel> world = data_parallel_world();  // null without mpirun
   const bool rank0 = !world || world->rank() == 0;

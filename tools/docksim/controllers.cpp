@@ -2,9 +2,9 @@
 
 #include <filesystem>
 
-#include "baseline/los_pid.h"
+#include "docksim/agents/baseline/los_pid.h"
 #include "docksim/error.h"
-#include "policy_controller.h"
+#include "docksim/agents/policy_controller.h"
 
 namespace docksim::cli {
 

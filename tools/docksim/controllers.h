@@ -5,7 +5,7 @@
 #include <memory>
 #include <string>
 
-#include "controller.h"
+#include "docksim/agents/controller.h"
 #include "docksim/env.h"
 
 namespace docksim::cli {

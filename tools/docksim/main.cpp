@@ -10,7 +10,7 @@
 #include "commands.h"
 #include "docksim/error.h"
 #include "interrupt.h"
-#include "mpi/mpi_launch.h"
+#include "docksim/agents/mpi/mpi_launch.h"
 #include "option_checks.h"
 
 int main(int argc, char** argv) {

@@ -4,9 +4,9 @@
 
 #include <fmt/format.h>
 
-#include "mpi/mpi_launch.h"
+#include "docksim/agents/mpi/mpi_launch.h"
 #ifdef DOCKSIM_HAVE_MPI
-#include "mpi/mpi_world.h"
+#include "docksim/agents/mpi/mpi_world.h"
 #endif
 
 namespace docksim::cli {

@@ -6,7 +6,7 @@
 #include <memory>
 #include <string>
 
-#include "data_parallel.h"
+#include "docksim/agents/data_parallel.h"
 
 namespace docksim::cli {
 

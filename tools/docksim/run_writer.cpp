@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "docksim/trajectory_io.h"
-#include "episode_json.h"
+#include "docksim/agents/episode_json.h"
 
 namespace docksim::cli {
 

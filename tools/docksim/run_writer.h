@@ -13,7 +13,7 @@
 
 #include "docksim/csv_io.h"
 #include "docksim/env.h"
-#include "rollout.h"
+#include "docksim/agents/rollout.h"
 
 namespace docksim::cli {
 

@@ -14,7 +14,7 @@
 
 #include <fmt/format.h>
 
-#include "mpi/mpi_launch.h"
+#include "docksim/agents/mpi/mpi_launch.h"
 
 extern char** environ;
 

@@ -19,7 +19,7 @@ std::string find_program(const std::string& name);
 
 struct SpawnOptions {
   std::string log;            // append stdout and stderr here ("": inherit)
-  bool strip_mpi_env = true;  // drop OMPI_*, PMIX_*, PMI_* ... (agents/mpi/mpi_launch.h)
+  bool strip_mpi_env = true;  // drop OMPI_*, PMIX_*, PMI_* ... (agents/include/docksim/agents/mpi/mpi_launch.h)
 };
 // Starts `exe args...`; throws std::runtime_error if it cannot.
 pid_t spawn(const std::string& exe, const std::vector<std::string>& args, const SpawnOptions& o);

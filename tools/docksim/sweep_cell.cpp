@@ -22,7 +22,7 @@
 #include "docksim/csv_io.h"
 #include "docksim/error.h"
 #include "subprocess.h"
-#include "sweep/cell_claim.h"
+#include "docksim/agents/sweep/cell_claim.h"
 #include "sweep_run.h"
 
 namespace docksim::cli {

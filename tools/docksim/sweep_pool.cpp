@@ -16,8 +16,8 @@
 
 #include "mpi_support.h"
 #include "subprocess.h"
-#include "sweep/cell_claim.h"
-#include "sweep/sweep_status.h"
+#include "docksim/agents/sweep/cell_claim.h"
+#include "docksim/agents/sweep/sweep_status.h"
 #include "sweep_run.h"
 
 namespace docksim::cli {

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "sweep/sweep_spec.h"
+#include "docksim/agents/sweep/sweep_spec.h"
 
 namespace docksim::cli {
 

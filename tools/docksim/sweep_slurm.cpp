@@ -13,8 +13,8 @@
 
 #include "docksim/csv_io.h"
 #include "subprocess.h"
-#include "sweep/cell_claim.h"
-#include "sweep/shell.h"
+#include "docksim/agents/sweep/cell_claim.h"
+#include "docksim/agents/sweep/shell.h"
 #include "sweep_run.h"
 
 namespace docksim::cli {

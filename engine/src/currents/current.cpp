@@ -7,7 +7,7 @@ namespace docksim {
 
 CurrentState current_initial(const CurrentDef& def, std::uint64_t seed) {
   CurrentState s;
-  s.rng.seed(derive_seed(seed, /*stream: current*/ 1));
+  s.rng.seed(derive_seed(seed, SeedStream::kCurrent));
   auto start = [&](const GaussMarkovDef& g) { return g.uniform_initial ? uniform(s.rng, g.min, g.max) : g.mean; };
   if (def.type == CurrentType::kGaussMarkov) {
     s.speed = start(def.speed);

@@ -101,7 +101,7 @@ DockingEnv::DockingEnv(std::shared_ptr<const ScenarioDef> scenario)
   info_.reward_terms = reward_terms(t.reward, model_->sim.mode);
   success_ = std::make_unique<SuccessTracker>();
   classifier_ = std::make_unique<ContactClassifier>(*scenario_);
-  rng_.seed(derive_seed(scenario_->seed, /*stream: spawns*/ 2));
+  rng_.seed(derive_seed(scenario_->seed, SeedStream::kSpawns));
 }
 
 DockingEnv::~DockingEnv() = default;
@@ -126,7 +126,7 @@ Vec3 DockingEnv::nose_rel_S() const {
 }
 
 StepResult DockingEnv::reset(std::optional<std::uint64_t> seed) {
-  if (seed) rng_.seed(derive_seed(*seed, /*stream: spawns*/ 2));
+  if (seed) rng_.seed(derive_seed(*seed, SeedStream::kSpawns));
   // (The scenario reader keeps every spawn region at least half a hull length plus its radius
   // from the station's bounds, so a drawn start never cuts into the station.) A start whose hull
   // cuts a map obstacle or the seabed is drawn again: spawns are uniform over the free part of
@@ -180,7 +180,7 @@ StepResult DockingEnv::start(const Vec3& p_S, double yaw_S, std::uint64_t curren
   info_.contact = ContactQuality{};
   info_.reason = EndReason::kNone;  // (not by step == 0 in observe: a first step can diverge)
   for (auto& term : info_.reward_terms) term.value = 0.0;
-  if (sensors_) sensors_->reset(derive_seed(current_seed, /*stream: range noise*/ 3));
+  if (sensors_) sensors_->reset(derive_seed(current_seed, SeedStream::kRangeNoise));
   return observe(0.0, false, false);
 }
 
