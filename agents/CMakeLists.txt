@@ -29,6 +29,7 @@ add_library(docksim_rl
   td3.cpp
   toy_env.cpp
   trainer.cpp
+  training_run.cpp
 )
 target_include_directories(docksim_rl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(docksim_rl
