@@ -11,7 +11,7 @@ endif()
 # Sensing: rays/s of a 64-beam sonar scan and the cost per environment step with and without it.
 add_executable(docksim_bench_sensing sensing_bench.cpp)
 target_compile_definitions(docksim_bench_sensing PRIVATE DOCKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(docksim_bench_sensing PRIVATE docksim benchmark::benchmark)
+target_link_libraries(docksim_bench_sensing PRIVATE docksim docksim_sensing benchmark::benchmark)
 
 add_executable(docksim_bench_env env_bench.cpp)
 target_compile_definitions(docksim_bench_env PRIVATE DOCKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -24,7 +24,7 @@ add_executable(docksim_cli
   docksim/option_checks.cpp
 )
 set_target_properties(docksim_cli PROPERTIES OUTPUT_NAME docksim)
-target_link_libraries(docksim_cli PRIVATE docksim docksim_control docksim_rl docksim_scene CLI11::CLI11 spdlog::spdlog fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(docksim_cli PRIVATE docksim docksim_sensing docksim_control docksim_rl docksim_scene CLI11::CLI11 spdlog::spdlog fmt::fmt nlohmann_json::nlohmann_json)
 target_compile_definitions(docksim_cli PRIVATE DOCKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(docksim_cli PRIVATE docksim_sweep)
 if(DOCKSIM_MPI)

@@ -12,7 +12,7 @@ add_executable(docksim_render_tests
 target_compile_definitions(docksim_render_tests PRIVATE
   DOCKSIM_RENDER_SAMPLE_DIR="${CMAKE_CURRENT_BINARY_DIR}/samples"
   DOCKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(docksim_render_tests PRIVATE docksim_render docksim_scene GTest::gtest_main)
+target_link_libraries(docksim_render_tests PRIVATE docksim_render docksim_scene docksim_sensing GTest::gtest_main)
 gtest_discover_tests(docksim_render_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 # Videos, read back with FFmpeg's decoder and a GIF parser of the test's own.

@@ -20,5 +20,5 @@ add_executable(docksim_sensing_env_tests
 )
 target_include_directories(docksim_sensing_env_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(docksim_sensing_env_tests PRIVATE DOCKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(docksim_sensing_env_tests PRIVATE docksim docksim_scene GTest::gtest_main)  # scene: sonar_rays
+target_link_libraries(docksim_sensing_env_tests PRIVATE docksim docksim_sensing docksim_scene GTest::gtest_main)  # scene: sonar_rays
 gtest_discover_tests(docksim_sensing_env_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
