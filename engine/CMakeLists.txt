@@ -32,8 +32,8 @@ add_library(docksim
   src/hydrodynamics/hydrodynamics.cpp
   src/thrusters/thrusters.cpp
   src/currents/current.cpp
-  src/sim/model.cpp
-  src/sim/state.cpp
+  src/model/model.cpp
+  src/model/state.cpp
   src/sim/body_acceleration.cpp
   src/sim/simulator.cpp
   src/physics/physics_world.cpp
@@ -71,6 +71,7 @@ target_link_libraries(docksim
 add_subdirectory(src/render)    # OSMesa off-screen renderer: docksim_render
 add_subdirectory(src/sensing)   # OctoMap occupancy maps and sonar: docksim_sensing
 add_subdirectory(src/video)     # MP4 (FFmpeg) and GIF (giflib) writers: docksim_video
+add_subdirectory(src/scene)     # figures of scenarios and runs, snapshots, figure videos: docksim_scene
 # The environment's sonar observation and the scenario's map use docksim_sensing (OctoMap stays
 # inside it), which stands on docksim_core alone.
 target_link_libraries(docksim PRIVATE docksim_sensing)

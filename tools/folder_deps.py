@@ -16,11 +16,13 @@ import sys
 
 # Lowest first: a folder may use the folders before it. The order the engine is meant to have.
 LAYERS = ["math", "util", "io", "currents", "thrusters", "vehicle", "hydrodynamics", "mesh",
-          "station", "physics", "sim", "sensing", "scenario", "task", "render", "video"]
+          "station", "model", "physics", "sim", "sensing", "scenario", "task", "render", "video", "scene"]
 HEADER_ONLY = {"types.h": "math", "temp_files.h": "io", "yaml_node.h": "io", "mesh.h": "mesh",
                "render.h": "render", "render_shapes.h": "render", "sensor_def.h": "sensing",
-               "scenario.h": "scenario", "video.h": "video", "model.h": "sim", "state.h": "sim",
-               "input_limits.h": "io", "task.h": "task"}
+               "scenario.h": "scenario", "video.h": "video", "model.h": "model", "state.h": "model",
+               "input_limits.h": "io", "task.h": "scenario"}
+# task.h holds TaskDef, the task section of a scenario file: the scenario reader fills it and
+# ScenarioDef holds it (DockingEnv, in task/, reads it), so it is the scenario's definition.
 INCLUDE = re.compile(r'#include "docksim/([\w]+\.h)"')
 
 

@@ -1,5 +1,5 @@
 // docksim — sonar scans as polylines for the renderer (docksim/render.h): one ray per beam. The
-// renderer's code (engine/src/render/sonar_rays.cpp, library docksim_scene), not the sonar's.
+// figures' code (engine/src/scene/sonar_rays.cpp, library docksim_scene), not the sonar's.
 //
 // Beam i of a scan taken with the body at p_W, R_WB runs from the beam origin
 //   o_W = p_W + R_WB position_B   to   o_W + range_i R_WB d_B,i

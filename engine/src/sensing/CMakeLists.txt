@@ -1,6 +1,6 @@
 # docksim_sensing: occupancy maps (OctoMap) and sonar. The only code in docksim that includes
 # OctoMap headers; its public headers (docksim/occupancy_map.h, docksim/sonar.h) use Eigen only
-# (scans drawn as rays, docksim/sonar_rays.h, are the renderer's: render/sonar_rays.cpp).
+# (scans drawn as rays, docksim/sonar_rays.h, are the figures': scene/sonar_rays.cpp).
 # libdocksim links it privately (the environment's sonar observation); it stands on docksim_core
 # alone (errors, meshes, random numbers, atomic files).
 find_package(octomap REQUIRED)
