@@ -59,17 +59,24 @@ int run_simulate(const SimulateOptions& o) {
     current.velocity_W = Vec3(o.current[0], o.current[1], o.current[2]);
   }
   auto actions = read_actions_csv(o.actions, vehicle);
-  // A scenario's station, obstacles and seabed collide as in `docksim run` (collision_meshes).
-  std::vector<TriangleMesh> meshes = scenario ? collision_meshes(*scenario) : std::vector<TriangleMesh>{};
-  auto model = compile_model(vehicle, current, sim, scenario ? scenario->station : StationDef{}, std::move(meshes));
+  // A scenario compiles as in `docksim run` (compile_scenario: its station, obstacles and seabed
+  // collide), with this command's time steps, mode and current.
+  std::shared_ptr<const Model> model;
+  if (scenario) {
+    ScenarioDef def = *scenario;
+    def.sim = sim;
+    def.current = current;
+    model = compile_scenario(def);
+  } else {
+    model = compile_model(vehicle, current, sim);
+  }
   Simulator simulator(model);
   Vec6 eta0, nu0 = Vec6::Zero();
   for (int i = 0; i < 6; ++i) eta0(i) = o.start[static_cast<std::size_t>(i)];
   if (scenario && !o.start_given) {  // the scenario's first spawn (what `docksim run` starts from)
     Rng rng(derive_seed(o.seed_given ? o.seed : scenario->seed, SeedStream::kSpawns));
     const Spawn sp = draw_spawn(scenario->task.spawn, scenario->station.docking.goal_S, sim.mode, rng);
-    const StationFrame f = station_frame(scenario->station);
-    eta0 << f.to_world(sp.p_S), euler_from_quat(Quat(f.R_WS * quat_from_euler(0, 0, sp.yaw_S).toRotationMatrix()));
+    eta0 = spawn_pose_W(station_frame(scenario->station), sp.p_S, sp.yaw_S);
   }
   {  // a start pose in free water: not inside the station's walls (a hull started there would be
      // pushed through them, hull_placement.h), not out of the water (free_surface.h)

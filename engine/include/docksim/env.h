@@ -149,5 +149,8 @@ struct Spawn {
   double yaw_S;
 };
 Spawn draw_spawn(const SpawnDef& def, const Vec3& goal_S, Mode mode, Rng& rng);
+// The world pose eta = [x y z roll pitch yaw] (NED) of a start: body origin p_S and heading yaw_S
+// in the station frame, level in S (DockingEnv's starts and `docksim simulate`'s first spawn).
+Vec6 spawn_pose_W(const StationFrame& frame, const Vec3& p_S, double yaw_S);
 
 }  // namespace docksim

@@ -170,12 +170,7 @@ StepResult DockingEnv::reset_to(const Vec3& p_S, double yaw_S, std::uint64_t cur
 }
 
 StepResult DockingEnv::start(const Vec3& p_S, double yaw_S, std::uint64_t current_seed) {
-  // Pose in S -> world: position and heading (level in S).
-  const Mat3 R_WB = frame_.R_WS * quat_from_euler(0, 0, yaw_S).toRotationMatrix();
-  const Vec3 e = euler_from_quat(Quat(R_WB));
-  Vec6 eta0;
-  eta0 << frame_.to_world(p_S), e;
-  state_ = sim_->reset(eta0, Vec6::Zero(), current_seed);
+  state_ = sim_->reset(spawn_pose_W(frame_, p_S, yaw_S), Vec6::Zero(), current_seed);
   success_->reset();
   info_.contact = ContactQuality{};
   info_.reason = EndReason::kNone;  // (not by step == 0 in observe: a first step can diverge)

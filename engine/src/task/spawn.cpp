@@ -2,8 +2,16 @@
 #include <numbers>
 
 #include "docksim/env.h"
+#include "docksim/kinematics.h"
 
 namespace docksim {
+
+Vec6 spawn_pose_W(const StationFrame& frame, const Vec3& p_S, double yaw_S) {
+  const Mat3 R_WB = frame.R_WS * quat_from_euler(0, 0, yaw_S).toRotationMatrix();
+  Vec6 eta;
+  eta << frame.to_world(p_S), euler_from_quat(Quat(R_WB));
+  return eta;
+}
 
 Spawn draw_spawn(const SpawnDef& def, const Vec3& goal_S, Mode mode, Rng& rng) {
   Spawn s;
