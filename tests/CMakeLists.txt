@@ -36,7 +36,7 @@ target_compile_definitions(docksim_tests PRIVATE
 target_include_directories(docksim_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/src  # internals under test
   ${PROJECT_SOURCE_DIR}/tools/docksim)  # the CLI's pure helpers (rate_window.h)
 target_link_libraries(docksim_tests PRIVATE docksim docksim_reference docksim_control nlohmann_json::nlohmann_json
-  GTest::gtest_main)
+  fmt::fmt GTest::gtest_main)  # fmt: test_scenario.cpp formats its expected messages
 add_dependencies(docksim_tests docksim_cli)
 gtest_discover_tests(docksim_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 

@@ -304,6 +304,27 @@ TEST(MeshErrors, MalformedPlyHeadersAreRefusedBeforeAssimp) {
   const std::string type = dir.write("type.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty real x\nend_header\n");
   EXPECT_NE(error_of(def_for(type)).find("PLY header line 4: bad property line (got 'property real x'"),
             std::string::npos);
+  // Counts the file cannot hold: assimp allocates what the header declares before it reads (a
+  // 322-byte file declaring 2.2e9 vertices asked for 9 GB: tests/fuzz/regression/mesh/
+  // ply-vertex-count-beyond-the-file.bin). ASCII: 3 properties take at least 6 bytes each.
+  const std::string huge = dir.write("huge.ply", "ply\nformat ascii 1.0\nelement vertex 2222222228\n" + vertices +
+                                                     "end_header\n0 0 0\n");
+  EXPECT_EQ(error_of(def_for(huge)),
+            "scenario.yaml:12:3: station.mesh: mesh file '" + huge +
+                "': PLY header line 3: element 'vertex' declares 2222222228 entries, which take at least 6 bytes each, "
+                "but the file has 7 bytes left for them (expected a count the file holds)");
+  // Binary: 3 floats are 12 bytes; 3 vertices fit in 36 bytes, 4 do not; the faces after them
+  // (a uchar count each) are counted in what is left.
+  const std::string bin_head = "ply\nformat binary_little_endian 1.0\nelement vertex 4\n" + vertices +
+                               "element face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  const std::string short_bin = dir.write("short.ply", bin_head + std::string(36, '\0'));
+  EXPECT_NE(error_of(def_for(short_bin)).find("PLY header line 3: element 'vertex' declares 4 entries, which take at "
+                                              "least 12 bytes each, but the file has 36 bytes left"),
+            std::string::npos) << error_of(def_for(short_bin));
+  const std::string no_face_room = dir.write("no_face_room.ply", bin_head + std::string(48, '\0'));
+  EXPECT_NE(error_of(def_for(no_face_room)).find("PLY header line 7: element 'face' declares 1 entries, which take at "
+                                                 "least 1 bytes each, but the file has 0 bytes left"),
+            std::string::npos) << error_of(def_for(no_face_room));
   // PLY content under another extension goes to assimp's PLY reader too, so it is checked too.
   const std::string disguised = dir.write("disguised.mesh", "ply\r\nformat ascii 1.0\r\nelement vertex x\r\n");
   EXPECT_NE(error_of(def_for(disguised)).find("PLY header line 3: bad element line"), std::string::npos);

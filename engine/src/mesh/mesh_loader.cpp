@@ -123,7 +123,9 @@ void check_ply_header(const std::string& path, const Fail& fail, const std::stri
   std::string ext = std::filesystem::path(path).extension().string();
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   if (ext != ".ply" && !looks_like_ply(head)) return;
-  if (const std::string why = ply_header_problem(head); !why.empty()) throw fail(file + ": " + why);
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (const std::string why = ply_header_problem(head, ec ? head.size() : size); !why.empty()) throw fail(file + ": " + why);
 }
 
 }  // namespace

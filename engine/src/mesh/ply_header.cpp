@@ -16,6 +16,23 @@ constexpr std::array<std::string_view, 16> kTypes = {
 
 bool is_type(std::string_view t) { return std::find(kTypes.begin(), kTypes.end(), t) != kTypes.end(); }
 
+// Bytes of one binary value of type t (kTypes: char uchar int8 uint8 1, short ushort int16 uint16
+// 2, int uint float int32 uint32 float32 4, double float64 8).
+std::uint64_t type_bytes(std::string_view t) {
+  if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
+  if (t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
+  if (t == "double" || t == "float64") return 8;
+  return 4;
+}
+
+// An element as the header declares it: the least number of bytes it takes in the body.
+struct ElementSize {
+  std::string name;
+  int line = 0;
+  std::uint64_t count = 0;
+  std::uint64_t min_bytes = 0;  // per element (ASCII: 2 per property; binary: scalars and list counts)
+};
+
 std::vector<std::string_view> words(std::string_view line) {
   std::vector<std::string_view> out;
   std::size_t i = 0;
@@ -42,10 +59,11 @@ bool looks_like_ply(std::string_view head) {
   return head.size() >= 4 && head.substr(0, 3) == "ply" && (head[3] == '\n' || head[3] == '\r');
 }
 
-std::string ply_header_problem(std::string_view head) {
+std::string ply_header_problem(std::string_view head, std::uintmax_t file_size) {
   int line_no = 0;
   std::size_t pos = 0;
-  bool in_element = false;
+  bool in_element = false, ascii = true;
+  std::vector<ElementSize> elements;
   auto problem = [&](const std::string& what) { return "PLY header line " + std::to_string(line_no) + ": " + what; };
   while (true) {
     if (pos >= head.size() || pos >= kMaxPlyHeaderBytes) {
@@ -71,12 +89,28 @@ std::string ply_header_problem(std::string_view head) {
       if (!ok)
         return problem("bad format line (got " + shown(line) +
                        ", expected 'format ascii|binary_little_endian|binary_big_endian 1.0')");
+      ascii = w[1] == "ascii";
       continue;
     }
     if (w.empty()) return problem("empty line (expected a header keyword)");
     if (w[0] == "comment" || w[0] == "obj_info") continue;
     if (w[0] == "end_header") {
       if (w.size() != 1) return problem("text after end_header (got " + shown(line) + ")");
+      // Every element fits in what follows the header (an ASCII file's last line may lack its
+      // line end: one byte of slack).
+      const std::uint64_t body = file_size > pos ? file_size - pos + (ascii ? 1 : 0) : (ascii ? 1 : 0);
+      std::uint64_t used = 0;
+      for (const ElementSize& e : elements) {
+        const std::uint64_t each = std::max<std::uint64_t>(e.min_bytes, 1);  // a line, or a byte
+        const std::uint64_t room = body - std::min(used, body);
+        if (e.count > room / each) {
+          line_no = e.line;
+          return problem("element '" + e.name + "' declares " + std::to_string(e.count) + " entries, which take at least " +
+                         std::to_string(each) + " bytes each, but the file has " + std::to_string(room) +
+                         " bytes left for them (expected a count the file holds)");
+        }
+        used += e.count * each;
+      }
       return "";
     }
     if (w[0] == "element") {
@@ -87,6 +121,7 @@ std::string ply_header_problem(std::string_view head) {
       if (!numeric)
         return problem("bad element line (got " + shown(line) + ", expected 'element NAME COUNT', COUNT an integer >= 0)");
       in_element = true;
+      elements.push_back({std::string(w[1]), line_no, count, 0});
       continue;
     }
     if (w[0] == "property") {
@@ -97,6 +132,7 @@ std::string ply_header_problem(std::string_view head) {
         return problem("bad property line (got " + shown(line) +
                        ", expected 'property TYPE NAME' or 'property list TYPE TYPE NAME', TYPE one of char, uchar, "
                        "short, ushort, int, uint, float, double, int8 ... float64)");
+      elements.back().min_bytes += ascii ? 2 : type_bytes(scalar ? w[1] : w[2]);
       continue;
     }
     return problem("unknown header keyword (got " + shown(line) +

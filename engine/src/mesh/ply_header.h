@@ -9,9 +9,15 @@
 //   property TYPE NAME              TYPE char uchar short ushort int uint float double,
 //   property list TYPE TYPE NAME         int8 uint8 int16 uint16 int32 uint32 float32 float64
 //   end_header                      within the first kMaxPlyHeaderBytes bytes
+// and the element counts must fit in the file: every element takes at least a few bytes (ASCII:
+// a character and a separator per property; binary: its scalar properties' sizes and each list's
+// count), so a header that declares more than the rest of the file can hold is refused — assimp
+// allocates what the header declares before it reads (a 322-byte file declaring 2.2e9 vertices
+// made it ask for 9 GB, tests/fuzz/regression/mesh/ply-vertex-count-beyond-the-file.bin).
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <string_view>
 
@@ -23,8 +29,9 @@ inline constexpr std::size_t kMaxPlyHeaderBytes = 64u << 10;
 bool looks_like_ply(std::string_view head);
 
 // The header's first problem as "PLY header line N: problem (got X, expected Y)", or "" when the
-// header is well formed. `head`: the file's first bytes (at least kMaxPlyHeaderBytes of them, or
-// the whole file if it is shorter).
-std::string ply_header_problem(std::string_view head);
+// header is well formed and its elements fit in the file. `head`: the file's first bytes (at
+// least kMaxPlyHeaderBytes of them, or the whole file if it is shorter); `file_size`: the whole
+// file's size in bytes.
+std::string ply_header_problem(std::string_view head, std::uintmax_t file_size);
 
 }  // namespace docksim
