@@ -325,6 +325,24 @@ TEST(MeshErrors, MalformedPlyHeadersAreRefusedBeforeAssimp) {
   EXPECT_NE(error_of(def_for(no_face_room)).find("PLY header line 7: element 'face' declares 1 entries, which take at "
                                                  "least 1 bytes each, but the file has 0 bytes left"),
             std::string::npos) << error_of(def_for(no_face_room));
+  // The body as the header lays it out: a face's list count within its type and the file
+  // (assimp allocates a count before it reads the items: a count token of 4.3e13 asked for 11 GB,
+  // tests/fuzz/regression/mesh/ply-list-count-beyond-the-file.bin).
+  const std::string face_head = "ply\nformat ascii 1.0\nelement vertex 3\n" + vertices +
+                                "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n";
+  const std::string big_count = dir.write("big_count.ply", face_head + "43333333333333 0 1 2\n");
+  EXPECT_NE(error_of(def_for(big_count)).find("PLY body: element 'face' entry 0: list count out of range (got "
+                                              "43333333333333, expected at most 255 for a uchar count)"),
+            std::string::npos) << error_of(def_for(big_count));
+  const std::string short_list = dir.write("short_list.ply", face_head + "5 0 1 2\n");
+  EXPECT_NE(error_of(def_for(short_list)).find("PLY body: element 'face' entry 0: the file ends before the values"),
+            std::string::npos) << error_of(def_for(short_list));
+  std::string bin_faces = "ply\nformat binary_little_endian 1.0\nelement vertex 3\n" + vertices +
+                          "element face 1\nproperty list int int vertex_indices\nend_header\n" + std::string(36, '\0');
+  bin_faces += std::string("\xff\xff\xff\x0f", 4) + std::string(12, '\0');  // a count of 268435455 ints, 3 given
+  const std::string bin_count = dir.write("bin_count.ply", bin_faces);
+  EXPECT_NE(error_of(def_for(bin_count)).find("PLY body: element 'face' entry 0: the file ends before the values"),
+            std::string::npos) << error_of(def_for(bin_count));
   // PLY content under another extension goes to assimp's PLY reader too, so it is checked too.
   const std::string disguised = dir.write("disguised.mesh", "ply\r\nformat ascii 1.0\r\nelement vertex x\r\n");
   EXPECT_NE(error_of(def_for(disguised)).find("PLY header line 3: bad element line"), std::string::npos);

@@ -125,6 +125,11 @@ void check_ply_header(const std::string& path, const Fail& fail, const std::stri
   if (ext != ".ply" && !looks_like_ply(head)) return;
   std::error_code ec;
   const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (!ec && size > head.size()) {  // the whole file (at most kMaxMeshFileBytes, checked before): its body is walked too
+    std::ostringstream all;
+    all << std::ifstream(path, std::ios::binary).rdbuf();
+    head = all.str();
+  }
   if (const std::string why = ply_header_problem(head, ec ? head.size() : size); !why.empty()) throw fail(file + ": " + why);
 }
 

@@ -3,7 +3,9 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <charconv>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -25,13 +27,87 @@ std::uint64_t type_bytes(std::string_view t) {
   return 4;
 }
 
+// A property: a scalar of `type`, or a list with a count of `count_type` and items of `type`.
+struct Property {
+  bool list = false;
+  std::string count_type, type;
+};
+
 // An element as the header declares it: the least number of bytes it takes in the body.
 struct ElementSize {
   std::string name;
   int line = 0;
   std::uint64_t count = 0;
   std::uint64_t min_bytes = 0;  // per element (ASCII: 2 per property; binary: scalars and list counts)
+  std::vector<Property> properties;
 };
+
+// The largest list count a count type holds (assimp's readers take any count the text gives).
+std::uint64_t type_max(std::string_view t) {
+  if (t == "char" || t == "int8") return 127;
+  if (t == "uchar" || t == "uint8") return 255;
+  if (t == "short" || t == "int16") return 32767;
+  if (t == "ushort" || t == "uint16") return 65535;
+  if (t == "int" || t == "int32") return 2147483647;
+  return 4294967295u;
+}
+
+// Walks the body as the header lays it out: every list's count within its type and within the
+// file (assimp allocates a list's count before reading its items: a count token of 4.3e13 asked
+// for 11 GB, tests/fuzz/regression/mesh/ply-list-count-beyond-the-file.bin). Returns the problem
+// or "". `body`: the bytes after the header.
+std::string body_problem(std::string_view body, bool ascii, bool big_endian, const std::vector<ElementSize>& elements) {
+  std::size_t at = 0;
+  auto next_token = [&]() -> std::string_view {
+    while (at < body.size() && std::isspace(static_cast<unsigned char>(body[at]))) ++at;
+    const std::size_t start = at;
+    while (at < body.size() && !std::isspace(static_cast<unsigned char>(body[at]))) ++at;
+    return body.substr(start, at - start);
+  };
+  auto read_uint = [&](std::string_view t, std::uint64_t& v) -> bool {  // binary count of type t
+    const std::uint64_t n = type_bytes(t);
+    if (body.size() - at < n) return false;
+    v = 0;
+    for (std::uint64_t i = 0; i < n; ++i) {
+      const auto byte = static_cast<unsigned char>(body[at + (big_endian ? i : n - 1 - i)]);
+      v = (v << 8) | byte;
+    }
+    at += n;
+    const bool is_signed = !(t[0] == 'u');
+    if (is_signed && (v >> (8 * n - 1)) != 0) v = std::numeric_limits<std::uint64_t>::max();  // negative
+    return true;
+  };
+  for (const ElementSize& e : elements)
+    for (std::uint64_t k = 0; k < e.count; ++k)
+      for (const Property& p : e.properties) {
+        const std::string where = "PLY body: element '" + e.name + "' entry " + std::to_string(k);
+        std::uint64_t count = 1;
+        if (p.list) {
+          if (ascii) {
+            const std::string_view tok = next_token();
+            if (tok.empty()) return where + ": the file ends (expected a list count)";
+            const auto r = std::from_chars(tok.data(), tok.data() + tok.size(), count);
+            if (r.ec != std::errc() || r.ptr != tok.data() + tok.size())
+              return where + ": bad list count (got '" + std::string(tok.substr(0, 30)) + "', expected an integer >= 0)";
+          } else if (!read_uint(p.count_type, count)) {
+            return where + ": the file ends (expected a list count)";
+          }
+          if (count > type_max(p.count_type))
+            return where + ": list count out of range (got " +
+                   (count == std::numeric_limits<std::uint64_t>::max() ? std::string("a negative count") : std::to_string(count)) +
+                   ", expected at most " + std::to_string(type_max(p.count_type)) + " for a " + p.count_type + " count)";
+        }
+        if (ascii) {
+          for (std::uint64_t i = 0; i < count; ++i)
+            if (next_token().empty()) return where + ": the file ends before the values the header declares";
+        } else {
+          const std::uint64_t bytes = type_bytes(p.type);
+          if (count > (body.size() - at) / bytes) return where + ": the file ends before the values the header declares";
+          at += count * bytes;
+        }
+      }
+  return "";
+}
 
 std::vector<std::string_view> words(std::string_view line) {
   std::vector<std::string_view> out;
@@ -62,7 +138,7 @@ bool looks_like_ply(std::string_view head) {
 std::string ply_header_problem(std::string_view head, std::uintmax_t file_size) {
   int line_no = 0;
   std::size_t pos = 0;
-  bool in_element = false, ascii = true;
+  bool in_element = false, ascii = true, big_endian = false;
   std::vector<ElementSize> elements;
   auto problem = [&](const std::string& what) { return "PLY header line " + std::to_string(line_no) + ": " + what; };
   while (true) {
@@ -90,6 +166,7 @@ std::string ply_header_problem(std::string_view head, std::uintmax_t file_size) 
         return problem("bad format line (got " + shown(line) +
                        ", expected 'format ascii|binary_little_endian|binary_big_endian 1.0')");
       ascii = w[1] == "ascii";
+      big_endian = w[1] == "binary_big_endian";
       continue;
     }
     if (w.empty()) return problem("empty line (expected a header keyword)");
@@ -111,6 +188,9 @@ std::string ply_header_problem(std::string_view head, std::uintmax_t file_size) 
         }
         used += e.count * each;
       }
+      // The whole file at hand: its body walked as the header lays it out.
+      if (head.size() >= file_size && pos <= head.size())
+        return body_problem(head.substr(std::min(pos, head.size())), ascii, big_endian, elements);
       return "";
     }
     if (w[0] == "element") {
@@ -133,6 +213,8 @@ std::string ply_header_problem(std::string_view head, std::uintmax_t file_size) 
                        ", expected 'property TYPE NAME' or 'property list TYPE TYPE NAME', TYPE one of char, uchar, "
                        "short, ushort, int, uint, float, double, int8 ... float64)");
       elements.back().min_bytes += ascii ? 2 : type_bytes(scalar ? w[1] : w[2]);
+      elements.back().properties.push_back(scalar ? Property{false, "", std::string(w[1])}
+                                                  : Property{true, std::string(w[2]), std::string(w[3])});
       continue;
     }
     return problem("unknown header keyword (got " + shown(line) +

@@ -13,7 +13,10 @@
 // a character and a separator per property; binary: its scalar properties' sizes and each list's
 // count), so a header that declares more than the rest of the file can hold is refused — assimp
 // allocates what the header declares before it reads (a 322-byte file declaring 2.2e9 vertices
-// made it ask for 9 GB, tests/fuzz/regression/mesh/ply-vertex-count-beyond-the-file.bin).
+// made it ask for 9 GB, tests/fuzz/regression/mesh/ply-vertex-count-beyond-the-file.bin). With the
+// whole file at hand the body is walked as the header lays it out: every list count within its
+// count type (uchar: 255) and within the file (a count token of 4.3e13 made assimp ask for 11 GB,
+// tests/fuzz/regression/mesh/ply-list-count-beyond-the-file.bin).
 #pragma once
 
 #include <cstddef>
@@ -30,8 +33,8 @@ bool looks_like_ply(std::string_view head);
 
 // The header's first problem as "PLY header line N: problem (got X, expected Y)", or "" when the
 // header is well formed and its elements fit in the file. `head`: the file's first bytes (at
-// least kMaxPlyHeaderBytes of them, or the whole file if it is shorter); `file_size`: the whole
-// file's size in bytes.
+// least kMaxPlyHeaderBytes of them, or the whole file: then its body is checked too);
+// `file_size`: the whole file's size in bytes.
 std::string ply_header_problem(std::string_view head, std::uintmax_t file_size);
 
 }  // namespace docksim
