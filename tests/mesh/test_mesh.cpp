@@ -325,6 +325,11 @@ TEST(MeshErrors, MalformedPlyHeadersAreRefusedBeforeAssimp) {
   EXPECT_NE(error_of(def_for(no_face_room)).find("PLY header line 7: element 'face' declares 1 entries, which take at "
                                                  "least 1 bytes each, but the file has 0 bytes left"),
             std::string::npos) << error_of(def_for(no_face_room));
+  // A count beyond 64 bits is not a count (it was read as 0: ply-element-count-overflow.bin).
+  const std::string overflow = dir.write("overflow.ply", "ply\nformat ascii 1.0\nelement face 6000000000000000000000\n"
+                                                         "property list uchar int vertex_indices\nend_header\n");
+  EXPECT_NE(error_of(def_for(overflow)).find("PLY header line 3: bad element line"), std::string::npos)
+      << error_of(def_for(overflow));
   // The body as the header lays it out: a face's list count within its type and the file
   // (assimp allocates a count before it reads the items: a count token of 4.3e13 asked for 11 GB,
   // tests/fuzz/regression/mesh/ply-list-count-beyond-the-file.bin).

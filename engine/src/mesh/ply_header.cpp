@@ -195,9 +195,12 @@ std::string ply_header_problem(std::string_view head, std::uintmax_t file_size) 
     }
     if (w[0] == "element") {
       std::uint64_t count = 0;
-      const bool numeric = w.size() == 3 && !w[2].empty() &&
-                           std::from_chars(w[2].data(), w[2].data() + w[2].size(), count).ptr ==
-                               w[2].data() + w[2].size();
+      // (An out-of-range count leaves `count` unset: from_chars's error must be checked too — a
+      // count of 6e21 read as 0 let assimp allocate 26 GB, ply-element-count-overflow.bin.)
+      const auto parsed = w.size() == 3 ? std::from_chars(w[2].data(), w[2].data() + w[2].size(), count)
+                                        : std::from_chars_result{nullptr, std::errc::invalid_argument};
+      const bool numeric = w.size() == 3 && !w[2].empty() && parsed.ec == std::errc() &&
+                           parsed.ptr == w[2].data() + w[2].size();
       if (!numeric)
         return problem("bad element line (got " + shown(line) + ", expected 'element NAME COUNT', COUNT an integer >= 0)");
       in_element = true;
