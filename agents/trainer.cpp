@@ -1,23 +1,16 @@
 #include "docksim/agents/trainer.h"
 
-#include <array>
-#include <chrono>
-#include <cmath>
-#include <cstring>
-#include <deque>
-#include <filesystem>
 #include <cctype>
-#include <fstream>
+#include <cmath>
+#include <filesystem>
 #include <limits>
 
 #include <fmt/format.h>
 
 #include "docksim/agents/algorithms.h"
-#include "docksim/csv_io.h"
 #include "docksim/error.h"
 #include "docksim/random.h"
-#include "docksim/thread_pool.h"
-#include "training_run.h"
+#include "training_run.h"  // TrainingRun, kCheckpointFile
 
 namespace docksim::agents {
 

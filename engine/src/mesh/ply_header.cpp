@@ -80,29 +80,30 @@ std::string body_problem(std::string_view body, bool ascii, bool big_endian, con
   for (const ElementSize& e : elements)
     for (std::uint64_t k = 0; k < e.count; ++k)
       for (const Property& p : e.properties) {
-        const std::string where = "PLY body: element '" + e.name + "' entry " + std::to_string(k);
+        // (Built only for a message: this loop runs once per value of the file.)
+        const auto where = [&] { return "PLY body: element '" + e.name + "' entry " + std::to_string(k); };
         std::uint64_t count = 1;
         if (p.list) {
           if (ascii) {
             const std::string_view tok = next_token();
-            if (tok.empty()) return where + ": the file ends (expected a list count)";
+            if (tok.empty()) return where() + ": the file ends (expected a list count)";
             const auto r = std::from_chars(tok.data(), tok.data() + tok.size(), count);
             if (r.ec != std::errc() || r.ptr != tok.data() + tok.size())
-              return where + ": bad list count (got '" + std::string(tok.substr(0, 30)) + "', expected an integer >= 0)";
+              return where() + ": bad list count (got '" + std::string(tok.substr(0, 30)) + "', expected an integer >= 0)";
           } else if (!read_uint(p.count_type, count)) {
-            return where + ": the file ends (expected a list count)";
+            return where() + ": the file ends (expected a list count)";
           }
           if (count > type_max(p.count_type))
-            return where + ": list count out of range (got " +
+            return where() + ": list count out of range (got " +
                    (count == std::numeric_limits<std::uint64_t>::max() ? std::string("a negative count") : std::to_string(count)) +
                    ", expected at most " + std::to_string(type_max(p.count_type)) + " for a " + p.count_type + " count)";
         }
         if (ascii) {
           for (std::uint64_t i = 0; i < count; ++i)
-            if (next_token().empty()) return where + ": the file ends before the values the header declares";
+            if (next_token().empty()) return where() + ": the file ends before the values the header declares";
         } else {
           const std::uint64_t bytes = type_bytes(p.type);
-          if (count > (body.size() - at) / bytes) return where + ": the file ends before the values the header declares";
+          if (count > (body.size() - at) / bytes) return where() + ": the file ends before the values the header declares";
           at += count * bytes;
         }
       }
