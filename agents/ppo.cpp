@@ -283,10 +283,16 @@ void PpoAgent::check_parameters_identical() {
 }
 
 // ---- checkpoints ----------------------------------------------------------------------------
+// Every tensor of the networks and the optimiser, named, in file order: the one list save and load walk.
+std::vector<nn::TensorView<float>> PpoAgent::checkpoint_tensors() {
+  std::vector<nn::TensorView<float>> all;
+  for (auto&& part : {policy_.tensors("ppo.policy."), value_.tensors("ppo.value."), opt_.state_tensors("ppo.opt.")})
+    all.insert(all.end(), part.begin(), part.end());
+  return all;
+}
+
 void PpoAgent::save(Archive& ar) {
-  ar.put_tensors(policy_.tensors("ppo.policy."));
-  ar.put_tensors(value_.tensors("ppo.value."));
-  ar.put_tensors(opt_.state_tensors("ppo.opt."));
+  ar.put_tensors(checkpoint_tensors());
   rollout_.save(ar, "ppo.rollout.");
   ar.put_f64("ppo.reward_returns", reward_scaler_.returns());
   ar.put_f64("ppo.reward_mean", reward_scaler_.stats().mean);
@@ -305,9 +311,7 @@ void PpoAgent::save(Archive& ar) {
 }
 
 void PpoAgent::load(const Archive& ar) {
-  ar.get_tensors(policy_.tensors("ppo.policy."));
-  ar.get_tensors(value_.tensors("ppo.value."));
-  ar.get_tensors(opt_.state_tensors("ppo.opt."));
+  ar.get_tensors(checkpoint_tensors());
   rollout_.load(ar, "ppo.rollout.");
   const auto N = static_cast<std::size_t>(c_.num_envs);
   reward_scaler_.returns() = ar.get_f64("ppo.reward_returns", N);

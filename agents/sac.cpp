@@ -140,16 +140,20 @@ void SacAgent::update() {
 }
 
 // ---- checkpoints ----------------------------------------------------------------------------
+// Every tensor of the agent's state, named, in file order: the one list save and load walk.
+std::vector<nn::TensorView<float>> SacAgent::checkpoint_tensors() {
+  std::vector<nn::TensorView<float>> all;
+  for (auto&& part : {policy_.tensors("sac.policy."), q1_.tensors("sac.q1."), q2_.tensors("sac.q2."),
+                      q1_target_.tensors("sac.q1_target."), q2_target_.tensors("sac.q2_target."),
+                      actor_opt_.state_tensors("sac.actor_opt."), critic_opt_.state_tensors("sac.critic_opt."),
+                      alpha_opt_.state_tensors("sac.alpha_opt.")})
+    all.insert(all.end(), part.begin(), part.end());
+  all.push_back({"sac.log_alpha", 1, 1, log_alpha_.data()});
+  return all;
+}
+
 void SacAgent::save(Archive& ar) {
-  ar.put_tensors(policy_.tensors("sac.policy."));
-  ar.put_tensors(q1_.tensors("sac.q1."));
-  ar.put_tensors(q2_.tensors("sac.q2."));
-  ar.put_tensors(q1_target_.tensors("sac.q1_target."));
-  ar.put_tensors(q2_target_.tensors("sac.q2_target."));
-  ar.put_tensors(actor_opt_.state_tensors("sac.actor_opt."));
-  ar.put_tensors(critic_opt_.state_tensors("sac.critic_opt."));
-  ar.put_tensors(alpha_opt_.state_tensors("sac.alpha_opt."));
-  ar.put_tensors({{"sac.log_alpha", 1, 1, log_alpha_.data()}});
+  ar.put_tensors(checkpoint_tensors());
   replay_.save(ar, "sac.replay.");
   save_common(ar);
   ar.meta["sac"] = {{"rng", rng_state(rng_)}, {"steps", steps_}, {"updates", updates_},
@@ -158,15 +162,7 @@ void SacAgent::save(Archive& ar) {
 }
 
 void SacAgent::load(const Archive& ar) {
-  ar.get_tensors(policy_.tensors("sac.policy."));
-  ar.get_tensors(q1_.tensors("sac.q1."));
-  ar.get_tensors(q2_.tensors("sac.q2."));
-  ar.get_tensors(q1_target_.tensors("sac.q1_target."));
-  ar.get_tensors(q2_target_.tensors("sac.q2_target."));
-  ar.get_tensors(actor_opt_.state_tensors("sac.actor_opt."));
-  ar.get_tensors(critic_opt_.state_tensors("sac.critic_opt."));
-  ar.get_tensors(alpha_opt_.state_tensors("sac.alpha_opt."));
-  ar.get_tensors({{"sac.log_alpha", 1, 1, log_alpha_.data()}});
+  ar.get_tensors(checkpoint_tensors());
   replay_.load(ar, "sac.replay.");
   load_common(ar);
   const auto& m = ar.meta.at("sac");

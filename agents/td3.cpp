@@ -125,15 +125,18 @@ void Td3Agent::update() {
 }
 
 // ---- checkpoints ----------------------------------------------------------------------------
+// Every tensor of the agent's state, named, in file order: the one list save and load walk.
+std::vector<nn::TensorView<float>> Td3Agent::checkpoint_tensors() {
+  std::vector<nn::TensorView<float>> all;
+  for (auto&& part : {actor_.tensors("td3.actor."), actor_target_.tensors("td3.actor_target."), q1_.tensors("td3.q1."),
+                      q2_.tensors("td3.q2."), q1_target_.tensors("td3.q1_target."), q2_target_.tensors("td3.q2_target."),
+                      actor_opt_.state_tensors("td3.actor_opt."), critic_opt_.state_tensors("td3.critic_opt.")})
+    all.insert(all.end(), part.begin(), part.end());
+  return all;
+}
+
 void Td3Agent::save(Archive& ar) {
-  ar.put_tensors(actor_.tensors("td3.actor."));
-  ar.put_tensors(actor_target_.tensors("td3.actor_target."));
-  ar.put_tensors(q1_.tensors("td3.q1."));
-  ar.put_tensors(q2_.tensors("td3.q2."));
-  ar.put_tensors(q1_target_.tensors("td3.q1_target."));
-  ar.put_tensors(q2_target_.tensors("td3.q2_target."));
-  ar.put_tensors(actor_opt_.state_tensors("td3.actor_opt."));
-  ar.put_tensors(critic_opt_.state_tensors("td3.critic_opt."));
+  ar.put_tensors(checkpoint_tensors());
   replay_.save(ar, "td3.replay.");
   save_common(ar);
   ar.meta["td3"] = {{"rng", rng_state(rng_)}, {"steps", steps_}, {"updates", updates_},
@@ -142,14 +145,7 @@ void Td3Agent::save(Archive& ar) {
 }
 
 void Td3Agent::load(const Archive& ar) {
-  ar.get_tensors(actor_.tensors("td3.actor."));
-  ar.get_tensors(actor_target_.tensors("td3.actor_target."));
-  ar.get_tensors(q1_.tensors("td3.q1."));
-  ar.get_tensors(q2_.tensors("td3.q2."));
-  ar.get_tensors(q1_target_.tensors("td3.q1_target."));
-  ar.get_tensors(q2_target_.tensors("td3.q2_target."));
-  ar.get_tensors(actor_opt_.state_tensors("td3.actor_opt."));
-  ar.get_tensors(critic_opt_.state_tensors("td3.critic_opt."));
+  ar.get_tensors(checkpoint_tensors());
   replay_.load(ar, "td3.replay.");
   load_common(ar);
   const auto& m = ar.meta.at("td3");

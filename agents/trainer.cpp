@@ -97,7 +97,7 @@ void split_for_ranks(RunConfig& c, int ranks) {
     throw std::invalid_argument(problem);
 }
 
-EvalResult evaluate(TrainEnv& env, PolicyNet& policy, int episodes, std::uint64_t seed) {
+EvalResult evaluate(Env& env, PolicyNet& policy, int episodes, std::uint64_t seed) {
   EvalResult e;
   e.episodes = episodes;
   std::vector<double> returns;

@@ -53,8 +53,8 @@ TrainingRun::TrainingRun(const RunConfig& cfg, const TrainOptions& o)
   if (dp_) agent_->set_data_parallel(dp_);
   N_ = agent_->num_envs();
   env0_ = rank_ * N_;
+  envs_ = std::make_unique<VecEnv>(o.make_env, N_, pool_, AutoresetMode::kDisabled);
   slots_.resize(static_cast<std::size_t>(N_));
-  for (auto& s : slots_) s.env = o.make_env();
   last_eval_.success_rate = -1;
   obs_.resize(D_, N_);
   final_obs_.resize(D_, N_);
@@ -62,7 +62,7 @@ TrainingRun::TrainingRun(const RunConfig& cfg, const TrainOptions& o)
   rewards_.resize(static_cast<std::size_t>(N_));
   terminated_.resize(static_cast<std::size_t>(N_));
   truncated_.resize(static_cast<std::size_t>(N_));
-  results_.resize(static_cast<std::size_t>(N_));
+  flat_actions_.resize(static_cast<std::size_t>(N_ * A_));
 
   fs::create_directories(o.run_dir);
   ckpt_path_ = (fs::path(o.run_dir) / kCheckpointFile).string();
@@ -125,9 +125,10 @@ void TrainingRun::resume() {
     s.ret = e.at("return").get<double>();
     s.length = e.at("length").get<std::int64_t>();
     s.actions = ar.get_f64(fmt::format("trainer.env.{}.actions", i), static_cast<std::size_t>(s.length * A_));
-    StepResult r = s.env->reset(episode_seed(env0_ + i, s.episode));
+    Env& env = envs_->env(i);  // the episode replayed in environment i alone (vec_env.h)
+    StepResult r = env.reset(episode_seed(env0_ + i, s.episode));
     for (std::int64_t t = 0; t < s.length; ++t)
-      r = s.env->step(std::span<const double>(s.actions).subspan(static_cast<std::size_t>(t * A_), static_cast<std::size_t>(A_)));
+      r = env.step(std::span<const double>(s.actions).subspan(static_cast<std::size_t>(t * A_), static_cast<std::size_t>(A_)));
     for (nn::Index d = 0; d < D_; ++d)
       if (std::memcmp(&r.obs[static_cast<std::size_t>(d)], &saved_obs(d, i), sizeof(float)) != 0)
         throw std::runtime_error(fmt::format("resume: replaying episode {} of environment {} gave another observation "
@@ -160,10 +161,14 @@ void TrainingRun::start() {
     eval_log_.open(eval_log_path_, std::ios::trunc);
     eval_log_ << "step,episodes,success_rate,mean_return,std_return,mean_steps_to_goal,mean_length\n";
   }
+  reset_which_.clear();
+  reset_seeds_.clear();
   for (int i = 0; i < N_; ++i) {
-    const StepResult r = slots_[static_cast<std::size_t>(i)].env->reset(episode_seed(env0_ + i, 0));
-    obs_.col(i) = nn::ConstVecMap<float>(r.obs.data(), D_);
+    reset_which_.push_back(i);
+    reset_seeds_.emplace_back(episode_seed(env0_ + i, 0));
   }
+  const std::vector<VecStep>& first = envs_->reset_some(reset_which_, reset_seeds_);
+  for (int i = 0; i < N_; ++i) obs_.col(i) = nn::ConstVecMap<float>(first[static_cast<std::size_t>(i)].result.obs.data(), D_);
   agent_->normalizer().update(obs_);
   if (dp_) agent_->sync_statistics();  // every rank's first observations
 }
@@ -251,22 +256,24 @@ void TrainingRun::report() {
   o_.on_progress(p);
 }
 
-// ---- collect: act, every environment steps in parallel (environment i on worker i mod T), then
-//      in order the bookkeeping; an episode that ended is restarted ---------------------------
+// ---- collect: act, every environment steps in parallel (one VecEnv on pool_: environment i on
+//      worker i mod T), then in order the bookkeeping; the episodes that ended are restarted,
+//      each with its own seed, in parallel too -------------------------------------------------
 void TrainingRun::collect() {
   agent_->act(obs_, actions_);
   step_ += static_cast<std::int64_t>(N_) * K_;
-  pool_.run(N_, [&](int i) {
-    EnvSlot& s = slots_[static_cast<std::size_t>(i)];
-    std::vector<double> a_i(static_cast<std::size_t>(A_));
-    for (nn::Index k = 0; k < A_; ++k) a_i[static_cast<std::size_t>(k)] = static_cast<double>(actions_(k, i));
-    results_[static_cast<std::size_t>(i)] = s.env->step(a_i);
-    s.actions.insert(s.actions.end(), a_i.begin(), a_i.end());
-  });
+  for (int i = 0; i < N_; ++i)
+    for (nn::Index k = 0; k < A_; ++k)
+      flat_actions_[static_cast<std::size_t>(i * A_ + k)] = static_cast<double>(actions_(k, i));
+  const std::vector<VecStep>& out = envs_->step_flat(flat_actions_);
   ended_.clear();
+  reset_which_.clear();
+  reset_seeds_.clear();
   for (int i = 0; i < N_; ++i) {
     EnvSlot& s = slots_[static_cast<std::size_t>(i)];
-    const StepResult& r = results_[static_cast<std::size_t>(i)];
+    const StepResult& r = out[static_cast<std::size_t>(i)].result;
+    const auto a_i = flat_actions_.begin() + static_cast<std::ptrdiff_t>(i * A_);
+    s.actions.insert(s.actions.end(), a_i, a_i + static_cast<std::ptrdiff_t>(A_));
     s.ret += r.reward;
     ++s.length;
     rewards_[static_cast<std::size_t>(i)] = r.reward;
@@ -279,8 +286,12 @@ void TrainingRun::collect() {
     s.actions.clear();
     s.ret = 0;
     s.length = 0;
-    const StepResult r0 = s.env->reset(episode_seed(env0_ + i, ++s.episode));
-    next_obs_.col(i) = nn::ConstVecMap<float>(r0.obs.data(), D_);
+    reset_which_.push_back(i);
+    reset_seeds_.emplace_back(episode_seed(env0_ + i, ++s.episode));
+  }
+  if (!reset_which_.empty()) {
+    const std::vector<VecStep>& first = envs_->reset_some(reset_which_, reset_seeds_);
+    for (int i : reset_which_) next_obs_.col(i) = nn::ConstVecMap<float>(first[static_cast<std::size_t>(i)].result.obs.data(), D_);
   }
   agent_->normalizer().update(next_obs_);
 }

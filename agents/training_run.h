@@ -1,7 +1,7 @@
 // docksim agents — one training run (train(), trainer.h) as named stages, each a method:
 //   TrainingRun(config, options)   set up: checks, data-parallel share, environments, agent
 //   start() / resume()             fresh logs and first observations, or checkpoint + replay
-//   collect()                      act, step every environment (in parallel), restart ended episodes
+//   collect()                      act, step the environments (one VecEnv, in parallel), restart ended episodes
 //   exchange()                     data parallel: gather every rank's finished episodes
 //   log_episodes()                 the finished episodes into train_log.csv, in order
 //   update()                       the agent learns from the step (agent->observe)
@@ -17,6 +17,7 @@
 #include <deque>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -25,6 +26,7 @@
 
 #include "docksim/agents/trainer.h"
 #include "docksim/thread_pool.h"
+#include "docksim/vec_env.h"
 
 namespace docksim::agents {
 
@@ -39,7 +41,6 @@ class TrainingRun {
   using Clock = std::chrono::steady_clock;
   // A training environment's current episode: enough to rebuild it by replay.
   struct EnvSlot {
-    std::unique_ptr<TrainEnv> env;
     std::int64_t episode = 0;          // index of the current episode of this env
     std::vector<double> actions;       // every action of the current episode, flattened
     double ret = 0;
@@ -75,11 +76,13 @@ class TrainingRun {
   bool writer_ = true;
   RunConfig local_;              // what this rank's agent is built with
   ThreadPool pool_;
-  std::unique_ptr<TrainEnv> eval_env_;
+  std::unique_ptr<Env> eval_env_;
   Box obs_space_, act_space_;
   nn::Index D_ = 0, A_ = 0;
   std::unique_ptr<Agent> agent_;
   int N_ = 1, env0_ = 0;         // this rank's environments; its first among all ranks' K·N
+  std::unique_ptr<VecEnv> envs_;  // the training environments (AutoresetMode::kDisabled: the
+                                  // trainer seeds every episode), on pool_ with the agent
   std::vector<EnvSlot> slots_;
   std::string ckpt_path_, train_log_path_, eval_log_path_;
   nlohmann::json config_json_;
@@ -98,7 +101,9 @@ class TrainingRun {
   // ---- one step's data ----------------------------------------------------------------------
   std::vector<double> rewards_;
   std::vector<std::uint8_t> terminated_, truncated_;
-  std::vector<StepResult> results_;
+  std::vector<double> flat_actions_;             // actions_ as doubles, environment by environment
+  std::vector<int> reset_which_;                  // the environments whose episode just ended
+  std::vector<std::optional<std::uint64_t>> reset_seeds_;  // and their next episode's seed
   std::vector<std::array<double, 3>> ended_;  // (return, length, success) of the episodes that just ended
   // Data parallel: this rank's finished episodes (step, return, length, success) and stop request
   // since the last exchange; exchange_episodes() gathers every rank's into `exchanged_`, ordered

@@ -1,5 +1,5 @@
 // The vector environment equals N environments stepped one after another, with Gymnasium's
-// autoreset (final observation and info kept).
+// autoreset (final observation and info kept), and the trainer's way without autoreset.
 #include <gtest/gtest.h>
 
 #include "docksim/vec_env.h"
@@ -62,4 +62,60 @@ TEST(VecEnv, BadArgumentsAreRejected) {
   vec.reset(0);
   EXPECT_THROW(vec.step({{0, 0, 0}}), std::invalid_argument);
   EXPECT_THROW(vec.step({{0, 0, 0}, {0, NAN, 0}}), std::invalid_argument);  // propagated from a worker
+}
+
+// AutoresetMode::kDisabled on a caller's pool (the trainer's way): step() never resets; the
+// caller restarts the environments that ended with reset_some and its own seeds, and the result
+// equals environments stepped and reset one after another.
+TEST(VecEnv, DisabledAutoresetLeavesTheRestartsToTheCaller) {
+  constexpr int kN = 3, kSteps = 300;
+  auto s = paper();
+  ThreadPool pool(2);
+  VecEnv vec(docking_env_factory(s), kN, pool, AutoresetMode::kDisabled);
+  EXPECT_EQ(vec.num_threads(), 2);
+  std::vector<std::unique_ptr<DockingEnv>> seq;
+  for (int i = 0; i < kN; ++i) seq.push_back(std::make_unique<DockingEnv>(s));
+  const std::vector<int> all = {0, 1, 2};
+  const std::vector<std::optional<std::uint64_t>> seeds = {7, std::nullopt, 9};
+  const auto& first = vec.reset_some(all, seeds);
+  for (int i = 0; i < kN; ++i) EXPECT_EQ(first[i].result.obs, seq[i]->reset(seeds[i]).obs);
+  Rng rng(3);
+  std::uint64_t next_seed = 100;
+  int restarted = 0;
+  for (int k = 0; k < kSteps; ++k) {
+    std::vector<double> flat(kN * 3);
+    for (auto& x : flat) x = uniform(rng, -1.0, 1.0);
+    const auto& out = vec.step_flat(flat);
+    std::vector<int> ended;
+    std::vector<std::optional<std::uint64_t>> ended_seeds;
+    for (int i = 0; i < kN; ++i) {
+      const StepResult r = seq[i]->step(std::span<const double>(flat).subspan(i * 3, 3));
+      ASSERT_EQ(out[i].result.obs, r.obs) << "env " << i << " step " << k;  // the last obs: no reset
+      ASSERT_EQ(out[i].result.reward, r.reward);
+      ASSERT_FALSE(out[i].has_final);
+      if (r.terminated || r.truncated) {
+        ended.push_back(i);
+        ended_seeds.emplace_back(next_seed++);
+      }
+    }
+    if (ended.empty()) continue;
+    EXPECT_THROW(vec.step_flat(flat), std::logic_error);  // an ended environment must be reset first
+    const auto& again = vec.reset_some(ended, ended_seeds);
+    for (std::size_t j = 0; j < ended.size(); ++j) {
+      EXPECT_EQ(again[ended[j]].result.obs, seq[ended[j]]->reset(ended_seeds[j]).obs);
+      ++restarted;
+    }
+  }
+  EXPECT_GT(restarted, kN) << "episodes ended and were restarted during the test";
+}
+
+TEST(VecEnv, BadResetListsAndActionArraysAreRejected) {
+  ThreadPool pool(1);
+  VecEnv vec(docking_env_factory(paper()), 2, pool, AutoresetMode::kDisabled);
+  const std::vector<std::optional<std::uint64_t>> one = {1}, two = {1, 2};
+  EXPECT_THROW(vec.reset_some(std::vector<int>{0, 1}, one), std::invalid_argument);  // sizes differ
+  EXPECT_THROW(vec.reset_some(std::vector<int>{0, 0}, two), std::invalid_argument);  // twice
+  EXPECT_THROW(vec.reset_some(std::vector<int>{2}, one), std::invalid_argument);     // out of range
+  vec.reset_some(std::vector<int>{0, 1}, two);
+  EXPECT_THROW(vec.step_flat(std::vector<double>(5, 0.0)), std::invalid_argument);       // 2 x 3 expected
 }

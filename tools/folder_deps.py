@@ -20,7 +20,7 @@ LAYERS = ["math", "util", "io", "currents", "thrusters", "vehicle", "hydrodynami
 HEADER_ONLY = {"types.h": "math", "temp_files.h": "io", "yaml_node.h": "io", "mesh.h": "mesh",
                "render.h": "render", "render_shapes.h": "render", "sensor_def.h": "sensing",
                "scenario.h": "scenario", "video.h": "video", "model.h": "model", "state.h": "model",
-               "input_limits.h": "io", "task.h": "scenario"}
+               "input_limits.h": "io", "task.h": "scenario", "env_api.h": "task"}
 # task.h holds TaskDef, the task section of a scenario file: the scenario reader fills it and
 # ScenarioDef holds it (DockingEnv, in task/, reads it), so it is the scenario's definition.
 INCLUDE = re.compile(r'#include "docksim/([\w]+\.h)"')

@@ -169,7 +169,7 @@ std::shared_ptr<const ScenarioDef> paper_2d() {
 }
 
 TEST(RlResume, DockingEpisodesReplayBitForBitInAUsedOrFreshEnvironment) {
-  DockingTrainEnv used(paper_2d()), fresh(paper_2d());
+  DockingEnv used(paper_2d()), fresh(paper_2d());
   nn::Rng rng(4);
   std::vector<std::vector<double>> actions(60, std::vector<double>(3));
   for (auto& a : actions)

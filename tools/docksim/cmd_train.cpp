@@ -30,7 +30,7 @@
 #include "docksim/agents/nn/allocator.h"
 #include "progress.h"
 #include "docksim/agents/sha256.h"
-#include "docksim/agents/train_env.h"
+#include "docksim/env.h"
 #include "docksim/agents/trainer.h"
 
 namespace docksim::cli {
@@ -144,7 +144,7 @@ int train(const TrainOptions& o) {
   if (o.force && rank0) clear_output_dir(run_dir(), dir_rules);
   nn::tune_allocator();
   agents::TrainOptions t;
-  t.make_env = agents::docking_env_factory(scenario);
+  t.make_env = docking_env_factory(scenario);
   t.run_dir = run_dir();
   t.resume = o.resume;
   // The policy records the scenario as a path relative to the working directory when it lies

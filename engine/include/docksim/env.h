@@ -33,38 +33,13 @@
 #include <vector>
 
 #include "docksim/contact_quality.h"
+#include "docksim/env_api.h"
 #include "docksim/random.h"
 #include "docksim/reward.h"
 #include "docksim/scenario.h"
 #include "docksim/simulator.h"
 
 namespace docksim {
-
-struct Box {
-  std::vector<float> low, high;
-  std::vector<std::string> names;
-  std::size_t size() const { return low.size(); }
-  bool contains(std::span<const float> x) const;
-};
-
-// kSurfaced: part of the hull reached the free surface (free_surface.h; docksim models a submerged hull).
-enum class EndReason { kNone, kDocked, kLeftWorkspace, kCollision, kDiverged, kTimeLimit, kSurfaced };
-const char* to_string(EndReason r);
-
-struct StepInfo {
-  bool success = false;           // docked: the success test (station.h) passed at this step
-  EndReason reason = EndReason::kNone;
-  int steps = 0;                  // control steps in this episode
-  double distance = 0.0;          // |nose - goal| [m] (x, y; and z in 6 DOF)
-  bool inside_region = false;     // nose in the docking region (triangle / pyramid)
-  bool inside_capture = false;    // nose in the capture volume (false if the scenario has none)
-  int held_steps = 0;             // consecutive steps in the success pose, this one included
-  double arrival_speed = 0.0;     // [m/s] nose speed at the first of them (NaN: not in the pose)
-  ContactQuality contact;         // this episode's contacts so far (contact_quality.h)
-  double thrust_impulse = 0.0;    // sum |thrust| dt over thrusters this episode [N s] (state.h)
-  double thrust_energy = 0.0;     // work of the thrusts through the water this episode [J] (state.h)
-  std::vector<RewardTerm> reward_terms;  // this step's components (sum = reward)
-};
 
 // A sensor's latest scan (held until its next one).
 struct SonarScan {
@@ -78,15 +53,8 @@ class EnvSensors;      // engine/src/task/env_sensors.h
 class SuccessTracker;  // engine/src/task/success_tracker.h
 class HullPlacement;   // docksim/hull_placement.h
 
-struct StepResult {
-  std::vector<float> obs;
-  double reward = 0.0;
-  bool terminated = false;
-  bool truncated = false;
-  StepInfo info;
-};
-
-class DockingEnv {
+// The docking task as an Env (env_api.h: Box, StepInfo, StepResult, EndReason).
+class DockingEnv final : public Env {
  public:
   // Builds (or takes from the scenario's cache) the occupancy map if the scenario has sensors.
   explicit DockingEnv(std::shared_ptr<const ScenarioDef> scenario);
@@ -94,17 +62,17 @@ class DockingEnv {
   DockingEnv(DockingEnv&&) noexcept;
   DockingEnv& operator=(DockingEnv&&) noexcept;
 
-  const Box& observation_space() const { return obs_space_; }
-  const Box& action_space() const { return act_space_; }
+  const Box& observation_space() const override { return obs_space_; }
+  const Box& action_space() const override { return act_space_; }
 
   // New episode. With a seed the environment's RNG is re-seeded (Gymnasium semantics); without
   // one it continues, so episode k of a run is fixed by the first seed.
-  StepResult reset(std::optional<std::uint64_t> seed = std::nullopt);
+  StepResult reset(std::optional<std::uint64_t> seed = std::nullopt) override;
   // reset() with a given start (body origin in S, yaw in S): for tests and replays; a start
   // that puts the hull into the station's walls throws std::invalid_argument (hull_placement.h;
   // reset()'s spawns are kept clear of the station by the scenario reader).
   StepResult reset_to(const Vec3& p_S, double yaw_S, std::uint64_t current_seed = 0);
-  StepResult step(std::span<const double> action);
+  StepResult step(std::span<const double> action) override;
 
   const State& state() const { return state_; }
   const Model& model() const { return *model_; }
@@ -152,5 +120,10 @@ Spawn draw_spawn(const SpawnDef& def, const Vec3& goal_S, Mode mode, Rng& rng);
 // The world pose eta = [x y z roll pitch yaw] (NED) of a start: body origin p_S and heading yaw_S
 // in the station frame, level in S (DockingEnv's starts and `docksim simulate`'s first spawn).
 Vec6 spawn_pose_W(const StationFrame& frame, const Vec3& p_S, double yaw_S);
+
+// Makes docking environments of one scenario (shared, not copied: VecEnv, the trainer).
+inline EnvFactory docking_env_factory(std::shared_ptr<const ScenarioDef> scenario) {
+  return [scenario = std::move(scenario)] { return std::make_unique<DockingEnv>(scenario); };
+}
 
 }  // namespace docksim

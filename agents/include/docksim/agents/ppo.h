@@ -71,6 +71,7 @@ class PpoAgent final : public Agent {
   void update();
 
  private:
+  std::vector<nn::TensorView<float>> checkpoint_tensors();  // what save() and load() walk
   void advantage_stats_across_ranks(const std::vector<std::int64_t>& perm);
   void average_gradients();
   void check_parameters_identical();

@@ -55,6 +55,7 @@ class SacAgent final : public Agent {
   void update();
 
  private:
+  std::vector<nn::TensorView<float>> checkpoint_tensors();  // what save() and load() walk
   SacConfig c_;
   nn::Index D_, A_;
   double target_entropy_;

@@ -52,6 +52,7 @@ class Td3Agent final : public Agent {
   void update();  // one gradient step (public for the benchmark)
 
  private:
+  std::vector<nn::TensorView<float>> checkpoint_tensors();  // what save() and load() walk
   Td3Config c_;
   nn::Index D_, A_;
   nn::Mlp actor_, actor_target_;

@@ -8,7 +8,7 @@
 #pragma once
 
 #include "docksim/random.h"
-#include "docksim/agents/train_env.h"
+#include "docksim/env_api.h"
 
 namespace docksim::agents {
 
@@ -23,12 +23,12 @@ struct PointReachDef {
   int max_steps = 50;
 };
 
-class PointReachEnv final : public TrainEnv {
+class PointReachEnv final : public Env {
  public:
   explicit PointReachEnv(const PointReachDef& def = {});
   const Box& observation_space() const override { return obs_space_; }
   const Box& action_space() const override { return act_space_; }
-  StepResult reset(std::optional<std::uint64_t> seed) override;
+  StepResult reset(std::optional<std::uint64_t> seed = std::nullopt) override;
   StepResult step(std::span<const double> action) override;
 
  private:

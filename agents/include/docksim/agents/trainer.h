@@ -50,7 +50,7 @@
 #include "docksim/agents/agent.h"
 #include "docksim/agents/algorithms.h"
 #include "docksim/agents/config.h"
-#include "docksim/agents/train_env.h"
+#include "docksim/env_api.h"
 
 namespace docksim::agents {
 
@@ -104,7 +104,7 @@ struct EvalResult {
   double mean_length = 0;
 };
 // Deterministic episodes of `policy`: the first reset with `seed`, the others continuing.
-EvalResult evaluate(TrainEnv& env, PolicyNet& policy, int episodes, std::uint64_t seed);
+EvalResult evaluate(Env& env, PolicyNet& policy, int episodes, std::uint64_t seed);
 
 struct TrainProgress {
   std::int64_t step = 0, total = 0, episodes = 0;
