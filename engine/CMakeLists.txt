@@ -54,6 +54,7 @@ add_library(docksim
   src/task/spawn.cpp
   src/task/hull_placement.cpp
   src/task/free_surface.cpp
+  src/task/docking_model.cpp
   src/task/env.cpp
   src/task/contact_quality.cpp
   src/task/success_tracker.cpp

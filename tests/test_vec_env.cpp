@@ -119,3 +119,58 @@ TEST(VecEnv, BadResetListsAndActionArraysAreRejected) {
   vec.reset_some(std::vector<int>{0, 1}, two);
   EXPECT_THROW(vec.step_flat(std::vector<double>(5, 0.0)), std::invalid_argument);       // 2 x 3 expected
 }
+
+// One compiled task per factory: every environment shares the DockingModel and its physics Model
+// (docking_model.h), and an environment on the shared model runs exactly as one that compiled
+// the scenario for itself.
+TEST(VecEnv, EnvironmentsOfOneFactoryShareOneCompiledTask) {
+  auto s = paper();
+  const EnvFactory make = docking_env_factory(s);
+  auto a = make(), b = make();
+  const auto& da = dynamic_cast<const DockingEnv&>(*a);
+  const auto& db = dynamic_cast<const DockingEnv&>(*b);
+  EXPECT_EQ(&da.docking_model(), &db.docking_model());
+  EXPECT_EQ(&da.model(), &db.model());
+  DockingEnv alone(s);
+  EXPECT_NE(&alone.docking_model(), &da.docking_model());
+  StepResult ra = a->reset(5), rl = alone.reset(5);
+  ASSERT_EQ(ra.obs, rl.obs);
+  Rng rng(8);
+  for (int k = 0; k < 200 && !(ra.terminated || ra.truncated); ++k) {
+    std::vector<double> act(3);
+    for (auto& x : act) x = uniform(rng, -1.0, 1.0);
+    ra = a->step(act);
+    rl = alone.step(act);
+    ASSERT_EQ(ra.obs, rl.obs) << "step " << k;
+    ASSERT_EQ(ra.reward, rl.reward);
+  }
+}
+
+// Sensors and start tests shared across threads: sonar-2d (a sonar on the shared occupancy map, a
+// pile whose start tests the shared model builds on first use, from whichever worker comes first)
+// on two threads equals environments that each compiled the scenario alone, one after another.
+TEST(VecEnv, SharedSensorsAndStartTestsGiveTheSequentialResultOnTwoThreads) {
+  auto s = std::make_shared<const ScenarioDef>(load_scenario(test::source_path("scenarios/sonar-2d.yaml")));
+  constexpr int kN = 4, kSteps = 60;
+  VecEnv vec(s, kN, 2);
+  std::vector<std::unique_ptr<DockingEnv>> seq;
+  for (int i = 0; i < kN; ++i) seq.push_back(std::make_unique<DockingEnv>(s));
+  const auto& first = vec.reset(40);
+  ASSERT_GT(first[0].result.obs.size(), 6u + 3u) << "the observation holds sonar ranges";
+  for (int i = 0; i < kN; ++i) ASSERT_EQ(first[i].result.obs, seq[i]->reset(40 + i).obs);
+  Rng rng(2);
+  for (int k = 0; k < kSteps; ++k) {
+    std::vector<std::vector<double>> actions(kN, std::vector<double>(vec.action_space().size()));
+    for (auto& a : actions)
+      for (auto& x : a) x = uniform(rng, -1.0, 1.0);
+    const auto& out = vec.step(actions);
+    for (int i = 0; i < kN; ++i) {
+      StepResult r = seq[i]->step(actions[i]);
+      if (r.terminated || r.truncated) {
+        ASSERT_EQ(out[i].final_obs, r.obs);
+        r = seq[i]->reset();
+      }
+      ASSERT_EQ(out[i].result.obs, r.obs) << "env " << i << " step " << k;
+    }
+  }
+}

@@ -33,6 +33,7 @@
 #include <vector>
 
 #include "docksim/contact_quality.h"
+#include "docksim/docking_model.h"
 #include "docksim/env_api.h"
 #include "docksim/random.h"
 #include "docksim/reward.h"
@@ -51,19 +52,21 @@ struct SonarScan {
 
 class EnvSensors;      // engine/src/task/env_sensors.h
 class SuccessTracker;  // engine/src/task/success_tracker.h
-class HullPlacement;   // docksim/hull_placement.h
 
 // The docking task as an Env (env_api.h: Box, StepInfo, StepResult, EndReason).
 class DockingEnv final : public Env {
  public:
-  // Builds (or takes from the scenario's cache) the occupancy map if the scenario has sensors.
+  // An environment of a compiled task (docking_model.h), shared with every other made from it.
+  explicit DockingEnv(std::shared_ptr<const DockingModel> model);
+  // Compiles the scenario's task for this environment alone (the occupancy map, if the scenario
+  // has sensors, is still built once per loaded scenario); docking_env_factory compiles once.
   explicit DockingEnv(std::shared_ptr<const ScenarioDef> scenario);
   ~DockingEnv();
   DockingEnv(DockingEnv&&) noexcept;
   DockingEnv& operator=(DockingEnv&&) noexcept;
 
-  const Box& observation_space() const override { return obs_space_; }
-  const Box& action_space() const override { return act_space_; }
+  const Box& observation_space() const override { return m_->observation_space; }
+  const Box& action_space() const override { return m_->action_space; }
 
   // New episode. With a seed the environment's RNG is re-seeded (Gymnasium semantics); without
   // one it continues, so episode k of a run is fixed by the first seed.
@@ -76,13 +79,14 @@ class DockingEnv final : public Env {
 
   const State& state() const { return state_; }
   const Model& model() const { return *model_; }
-  const ScenarioDef& scenario() const { return *scenario_; }
+  const ScenarioDef& scenario() const { return *m_->scenario; }
+  const DockingModel& docking_model() const { return *m_; }
   // Indices of the actuated thrusters in the vehicle's thruster list, in action order.
-  const std::vector<std::size_t>& actuated() const { return actuated_; }
+  const std::vector<std::size_t>& actuated() const { return m_->actuated; }
   // Nose position relative to the goal in the station frame, and yaw/pitch relative to S.
   Vec3 nose_rel_S() const;
   // Where on the station contacts happen (contact_quality.h).
-  const ContactClassifier& contact_classifier() const { return *classifier_; }
+  const ContactClassifier& contact_classifier() const { return *m_->classifier; }
 
   // Range sensors, scenario().sensors in order (none: sensor_count() == 0).
   std::size_t sensor_count() const;
@@ -94,21 +98,16 @@ class DockingEnv final : public Env {
   StepResult start(const Vec3& p_S, double yaw_S, std::uint64_t current_seed);
   Quat spawn_attitude(double yaw_S) const;  // q_WB of a start with yaw_S in the station frame
 
-  std::shared_ptr<const ScenarioDef> scenario_;
-  std::shared_ptr<const Model> model_;
+  std::shared_ptr<const DockingModel> m_;  // everything constant (shared)
+  std::shared_ptr<const Model> model_;     // m_->physics
   std::unique_ptr<Simulator> sim_;
-  StationFrame frame_;
-  std::vector<std::size_t> actuated_;
-  Box obs_space_, act_space_;
   State state_;
   Rng rng_;
   std::vector<double> commands_;     // full thruster command vector
   std::vector<double> n_norm_, thrust_act_;
   StepInfo info_;
   std::unique_ptr<SuccessTracker> success_;
-  std::unique_ptr<ContactClassifier> classifier_;
-  std::unique_ptr<EnvSensors> sensors_;  // null without sensors
-  std::unique_ptr<HullPlacement> placement_;  // the tests of starts (built on first use)
+  std::unique_ptr<EnvSensors> sensors_;  // the held scans of m_->sonars; null without sensors
 };
 
 // Draws a start (body origin in S, yaw in S) from the task's spawn distribution.
@@ -121,9 +120,10 @@ Spawn draw_spawn(const SpawnDef& def, const Vec3& goal_S, Mode mode, Rng& rng);
 // in the station frame, level in S (DockingEnv's starts and `docksim simulate`'s first spawn).
 Vec6 spawn_pose_W(const StationFrame& frame, const Vec3& p_S, double yaw_S);
 
-// Makes docking environments of one scenario (shared, not copied: VecEnv, the trainer).
+// Makes docking environments of one scenario, its task compiled once here and shared by all
+// (VecEnv, the trainer): throws as compile_docking_model does.
 inline EnvFactory docking_env_factory(std::shared_ptr<const ScenarioDef> scenario) {
-  return [scenario = std::move(scenario)] { return std::make_unique<DockingEnv>(scenario); };
+  return [model = compile_docking_model(std::move(scenario))] { return std::make_unique<DockingEnv>(model); };
 }
 
 }  // namespace docksim

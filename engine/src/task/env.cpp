@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -35,73 +34,18 @@ bool Box::contains(std::span<const float> x) const {
   return true;
 }
 
-namespace {
-
-constexpr float kPi = static_cast<float>(std::numbers::pi);
-constexpr float kMaxSpeed = 5.0f, kMaxRate = 5.0f, kMargin = 2.0f;
-
-void add(Box& b, const std::string& name, float lo, float hi) {
-  b.names.push_back(name);
-  b.low.push_back(lo);
-  b.high.push_back(hi);
-}
-
-}  // namespace
-
 DockingEnv::DockingEnv(std::shared_ptr<const ScenarioDef> scenario)
-    : scenario_(std::move(scenario)), model_(compile_scenario(*scenario_)),
-      sim_(std::make_unique<Simulator>(model_)), frame_(station_frame(scenario_->station)) {
-  const VehicleDef& v = model_->vehicle;
-  const TaskDef& t = scenario_->task;
-  if (t.actuated.empty()) {
-    for (std::size_t i = 0; i < v.thrusters.size(); ++i) actuated_.push_back(i);
-  } else {
-    for (const auto& name : t.actuated)
-      for (std::size_t i = 0; i < v.thrusters.size(); ++i)
-        if (v.thrusters[i].name == name) actuated_.push_back(i);
-  }
-  const bool six = model_->sim.mode == Mode::kSixDof;
-  const Vec3 goal = scenario_->station.docking.goal_S;
-  const char* axes[3] = {"x", "y", "z"};
-  for (int i = 0; i < (six ? 3 : 2); ++i)
-    add(obs_space_, axes[i], static_cast<float>(t.workspace_min_S(i) - goal(i)) - kMargin,
-        static_cast<float>(t.workspace_max_S(i) - goal(i)) + kMargin);
-  if (six) {
-    add(obs_space_, "phi", -kPi, kPi);
-    add(obs_space_, "theta", -kPi / 2, kPi / 2);
-  }
-  add(obs_space_, "psi", -kPi, kPi);
-  for (const char* n : {"u", "v"}) add(obs_space_, n, -kMaxSpeed, kMaxSpeed);
-  if (six) {
-    add(obs_space_, "w", -kMaxSpeed, kMaxSpeed);
-    add(obs_space_, "p", -kMaxRate, kMaxRate);
-    add(obs_space_, "q", -kMaxRate, kMaxRate);
-  }
-  add(obs_space_, "r", -kMaxRate, kMaxRate);
-  for (std::size_t i : actuated_) {
-    add(obs_space_, "n_" + v.thrusters[i].name, -1.0f, 1.0f);
-    add(act_space_, v.thrusters[i].name, -1.0f, 1.0f);
-  }
-  if (t.observe_sonar && scenario_->sensors.empty())
-    throw std::invalid_argument("task.observe_sonar is true but the scenario has no sensors");
-  if (!scenario_->sensors.empty()) sensors_ = std::make_unique<EnvSensors>(*scenario_);
-  if (t.observe_sonar)
-    for (const SensorDef& d : scenario_->sensors) {
-      for (int b = 0; b < d.sonar.beams; ++b)
-        add(obs_space_, d.name + "_beam" + beam_index_text(b, d.sonar.beams), 0.0f, 1.0f);
-    }
-  if (t.reward.type == RewardType::kContinuous && t.reward.w_thrust.size() != actuated_.size() &&
-      t.reward.w_thrust.size() != 1)
-    throw LoadError({scenario_->file, 0, 0}, "task.reward.w_thrust",
-                    fmt::format("expected one weight per actuated thruster (got {}, expected {})",
-                                t.reward.w_thrust.size(), actuated_.size()));
-  commands_.assign(v.thrusters.size(), 0.0);
-  n_norm_.assign(actuated_.size(), 0.0);
-  thrust_act_.assign(actuated_.size(), 0.0);
-  info_.reward_terms = reward_terms(t.reward, model_->sim.mode);
+    : DockingEnv(compile_docking_model(std::move(scenario))) {}
+
+DockingEnv::DockingEnv(std::shared_ptr<const DockingModel> model)
+    : m_(std::move(model)), model_(m_->physics), sim_(std::make_unique<Simulator>(model_)) {
+  commands_.assign(model_->vehicle.thrusters.size(), 0.0);
+  n_norm_.assign(m_->actuated.size(), 0.0);
+  thrust_act_.assign(m_->actuated.size(), 0.0);
+  info_.reward_terms = m_->reward_terms;
   success_ = std::make_unique<SuccessTracker>();
-  classifier_ = std::make_unique<ContactClassifier>(*scenario_);
-  rng_.seed(derive_seed(scenario_->seed, SeedStream::kSpawns));
+  if (!m_->sonars.empty()) sensors_ = std::make_unique<EnvSensors>(m_->sonars);
+  rng_.seed(derive_seed(m_->scenario->seed, SeedStream::kSpawns));
 }
 
 DockingEnv::~DockingEnv() = default;
@@ -122,7 +66,7 @@ const SonarScan& DockingEnv::sonar_scan(std::size_t k) const {
 
 Vec3 DockingEnv::nose_rel_S() const {
   const Vec3 nose_W = state_.body.p_W + state_.body.q_WB * model_->vehicle.nose_B;
-  return frame_.to_station(nose_W) - scenario_->station.docking.goal_S;
+  return m_->frame.to_station(nose_W) - m_->scenario->station.docking.goal_S;
 }
 
 StepResult DockingEnv::reset(std::optional<std::uint64_t> seed) {
@@ -131,33 +75,33 @@ StepResult DockingEnv::reset(std::optional<std::uint64_t> seed) {
   // from the station's bounds, so a drawn start never cuts into the station.) A start whose hull
   // cuts a map obstacle or the seabed is drawn again: spawns are uniform over the free part of
   // the region (no draw is repeated in a map without solids, so those runs are unchanged).
-  Spawn sp = draw_spawn(scenario_->task.spawn, scenario_->station.docking.goal_S, model_->sim.mode, rng_);
-  if (HullPlacement::has_map_solids(*scenario_)) {
-    if (!placement_) placement_ = std::make_unique<HullPlacement>(*scenario_);
+  Spawn sp = draw_spawn(m_->scenario->task.spawn, m_->scenario->station.docking.goal_S, model_->sim.mode, rng_);
+  if (HullPlacement::has_map_solids(*m_->scenario)) {
+    const HullPlacement& placement = m_->placement();
     constexpr int kMaxDraws = 1000;
-    for (int draws = 1; placement_->map_solid_at(frame_.to_world(sp.p_S), spawn_attitude(sp.yaw_S)); ++draws) {
+    for (int draws = 1; placement.map_solid_at(m_->frame.to_world(sp.p_S), spawn_attitude(sp.yaw_S)); ++draws) {
       if (draws == kMaxDraws)
         throw std::invalid_argument(fmt::format(
             "{}: task.spawn: {} starts drawn from the spawn region in a row put the vehicle's hull into a map "
             "obstacle or the seabed (the last at ({:g}, {:g}, {:g}) m in the station frame, in {}): move the "
-            "region into free water", scenario_->file, kMaxDraws, sp.p_S.x(), sp.p_S.y(), sp.p_S.z(),
-            placement_->solid_at(frame_.to_world(sp.p_S), spawn_attitude(sp.yaw_S)).value_or("a solid")));
-      sp = draw_spawn(scenario_->task.spawn, scenario_->station.docking.goal_S, model_->sim.mode, rng_);
+            "region into free water", m_->scenario->file, kMaxDraws, sp.p_S.x(), sp.p_S.y(), sp.p_S.z(),
+            placement.solid_at(m_->frame.to_world(sp.p_S), spawn_attitude(sp.yaw_S)).value_or("a solid")));
+      sp = draw_spawn(m_->scenario->task.spawn, m_->scenario->station.docking.goal_S, model_->sim.mode, rng_);
     }
   }
   return start(sp.p_S, sp.yaw_S, rng_());
 }
 
 Quat DockingEnv::spawn_attitude(double yaw_S) const {
-  return Quat(frame_.R_WS * quat_from_euler(0, 0, yaw_S).toRotationMatrix());
+  return Quat(m_->frame.R_WS * quat_from_euler(0, 0, yaw_S).toRotationMatrix());
 }
 
 StepResult DockingEnv::reset_to(const Vec3& p_S, double yaw_S, std::uint64_t current_seed) {
-  // Built on the first given start (its own copy of the station's triangles): reset() never needs it.
-  if (!placement_) placement_ = std::make_unique<HullPlacement>(*scenario_);
+  // (The model builds its start tests on the first given start: reset() never needs them.)
+  const HullPlacement& placement = m_->placement();
   const Quat q_WB = spawn_attitude(yaw_S);
-  const Vec3 p_W = frame_.to_world(p_S);
-  if (const auto solid = placement_->solid_at(p_W, q_WB))
+  const Vec3 p_W = m_->frame.to_world(p_S);
+  if (const auto solid = placement.solid_at(p_W, q_WB))
     throw std::invalid_argument(fmt::format("the start ({:g}, {:g}, {:g}) m, yaw {:g} rad in the station frame puts the "
                                             "vehicle's hull into {} (expected a pose in free water)",
                                             p_S.x(), p_S.y(), p_S.z(), yaw_S, *solid));
@@ -170,7 +114,7 @@ StepResult DockingEnv::reset_to(const Vec3& p_S, double yaw_S, std::uint64_t cur
 }
 
 StepResult DockingEnv::start(const Vec3& p_S, double yaw_S, std::uint64_t current_seed) {
-  state_ = sim_->reset(spawn_pose_W(frame_, p_S, yaw_S), Vec6::Zero(), current_seed);
+  state_ = sim_->reset(spawn_pose_W(m_->frame, p_S, yaw_S), Vec6::Zero(), current_seed);
   success_->reset();
   info_.contact = ContactQuality{};
   info_.reason = EndReason::kNone;  // (not by step == 0 in observe: a first step can diverge)
@@ -180,24 +124,24 @@ StepResult DockingEnv::start(const Vec3& p_S, double yaw_S, std::uint64_t curren
 }
 
 StepResult DockingEnv::step(std::span<const double> action) {
-  if (action.size() != actuated_.size())
-    throw std::invalid_argument(fmt::format("expected an action of {} values (got {})", actuated_.size(), action.size()));
+  if (action.size() != m_->actuated.size())
+    throw std::invalid_argument(fmt::format("expected an action of {} values (got {})", m_->actuated.size(), action.size()));
   for (std::size_t i = 0; i < action.size(); ++i) {
     if (!std::isfinite(action[i]))
       throw std::invalid_argument(fmt::format("action[{}] ('{}') is not finite (got {})", i,
-                                              act_space_.names[i], action[i]));
-    commands_[actuated_[i]] = std::clamp(action[i], -1.0, 1.0);
+                                              m_->action_space.names[i], action[i]));
+    commands_[m_->actuated[i]] = std::clamp(action[i], -1.0, 1.0);
   }
-  const double phi = shaping_potential(scenario_->task.reward.shaping, nose_rel_S(), model_->sim.mode);
+  const double phi = shaping_potential(m_->scenario->task.reward.shaping, nose_rel_S(), model_->sim.mode);
   sim_->step(state_, commands_);
-  accumulate(info_.contact, state_, *classifier_);
+  accumulate(info_.contact, state_, *m_->classifier);
 
-  const TaskDef& t = scenario_->task;
+  const TaskDef& t = m_->scenario->task;
   const Mode mode = model_->sim.mode;
-  const DockingDef& dock = scenario_->station.docking;
+  const DockingDef& dock = m_->scenario->station.docking;
   const Vec3 rel = nose_rel_S();
   const Vec3 goal = dock.goal_S;
-  const Vec3 e = euler_from_quat(Quat(frame_.R_WS.transpose() * state_.body.q_WB.toRotationMatrix()));
+  const Vec3 e = euler_from_quat(Quat(m_->frame.R_WS.transpose() * state_.body.q_WB.toRotationMatrix()));
   const bool inside = in_docking_region(dock, rel + goal, mode);
   const Vec6 n = nu(*model_, state_);
   const double nose_speed = (n.head<3>() + n.tail<3>().cross(model_->vehicle.nose_B)).norm();
@@ -222,10 +166,10 @@ StepResult DockingEnv::step(std::span<const double> action) {
   const bool truncated = !terminated && state_.step >= t.max_steps;
   if (truncated) info_.reason = EndReason::kTimeLimit;
 
-  for (std::size_t i = 0; i < actuated_.size(); ++i) {
-    const ThrusterDef& th = model_->vehicle.thrusters[actuated_[i]];
-    n_norm_[i] = state_.rpm[actuated_[i]] / th.max_rpm;
-    thrust_act_[i] = state_.thrust[actuated_[i]];
+  for (std::size_t i = 0; i < m_->actuated.size(); ++i) {
+    const ThrusterDef& th = model_->vehicle.thrusters[m_->actuated[i]];
+    n_norm_[i] = state_.rpm[m_->actuated[i]] / th.max_rpm;
+    thrust_act_[i] = state_.thrust[m_->actuated[i]];
   }
   RewardInputs in;
   in.nose_rel_S = rel;
@@ -249,10 +193,10 @@ StepResult DockingEnv::observe(double reward_value, bool terminated, bool trunca
   const Mode mode = model_->sim.mode;
   const bool six = mode == Mode::kSixDof;
   const Vec3 rel = nose_rel_S();
-  const Vec3 e = euler_from_quat(Quat(frame_.R_WS.transpose() * state_.body.q_WB.toRotationMatrix()));
+  const Vec3 e = euler_from_quat(Quat(m_->frame.R_WS.transpose() * state_.body.q_WB.toRotationMatrix()));
   const Vec6 n = nu(*model_, state_);
   StepResult out;
-  out.obs.reserve(obs_space_.size());
+  out.obs.reserve(m_->observation_space.size());
   out.obs.push_back(static_cast<float>(rel.x()));
   out.obs.push_back(static_cast<float>(rel.y()));
   if (six) {
@@ -269,18 +213,18 @@ StepResult DockingEnv::observe(double reward_value, bool terminated, bool trunca
     out.obs.push_back(static_cast<float>(n(4)));
   }
   out.obs.push_back(static_cast<float>(n(5)));
-  for (std::size_t i : actuated_)
+  for (std::size_t i : m_->actuated)
     out.obs.push_back(static_cast<float>(state_.rpm[i] / model_->vehicle.thrusters[i].max_rpm));
   if (sensors_) {
     sensors_->update(state_);
-    if (scenario_->task.observe_sonar) sensors_->append_normalised(out.obs);
+    if (m_->scenario->task.observe_sonar) sensors_->append_normalised(out.obs);
   }
-  for (std::size_t i = 0; i < out.obs.size(); ++i) out.obs[i] = std::clamp(out.obs[i], obs_space_.low[i], obs_space_.high[i]);
+  for (std::size_t i = 0; i < out.obs.size(); ++i) out.obs[i] = std::clamp(out.obs[i], m_->observation_space.low[i], m_->observation_space.high[i]);
 
   // A diverged step leaves the state at its start (simulator.h): the episode still took it.
   info_.steps = static_cast<int>(state_.step) + (state_.status != SimStatus::kOk ? 1 : 0);
   info_.distance = six ? rel.norm() : std::hypot(rel.x(), rel.y());
-  const DockingDef& dock = scenario_->station.docking;
+  const DockingDef& dock = m_->scenario->station.docking;
   info_.inside_region = in_docking_region(dock, rel + dock.goal_S, mode);
   info_.inside_capture = dock.capture.contains(rel + dock.goal_S, mode);
   info_.held_steps = success_->held();

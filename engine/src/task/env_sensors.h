@@ -1,22 +1,23 @@
 // docksim — the range sensors of one environment: scheduling, noise and the held scans
-// (private to the engine; DockingEnv owns one).
+// (private to the engine; DockingEnv owns one). The sensors themselves are the DockingModel's.
 #pragma once
 
 #include <cstdint>
 #include <vector>
 
 #include "docksim/env.h"
+#include "docksim/sonar.h"
 
 namespace docksim {
 
 class EnvSensors {
  public:
-  // One Sonar per scenario sensor, on the scenario's (cached, shared) occupancy map.
-  explicit EnvSensors(const ScenarioDef& s);
+  // The scans of `sonars` (the model's, which must outlive this: DockingEnv holds the model).
+  explicit EnvSensors(const std::vector<Sonar>& sonars);
 
-  std::size_t size() const { return sonars_.size(); }
+  std::size_t size() const { return sonars_->size(); }
   std::size_t total_beams() const { return total_beams_; }
-  const Sonar& sonar(std::size_t k) const { return sonars_[k]; }
+  const Sonar& sonar(std::size_t k) const { return (*sonars_)[k]; }
   const SonarScan& scan(std::size_t k) const { return scans_[k]; }
 
   // A new episode: the noise stream is seeded and every sensor is due at once.
@@ -28,7 +29,7 @@ class EnvSensors {
   void append_normalised(std::vector<float>& obs) const;
 
  private:
-  std::vector<Sonar> sonars_;
+  const std::vector<Sonar>* sonars_;
   std::vector<SonarScan> scans_;
   std::vector<std::int64_t> last_sample_;  // index j of each sensor's last scan; -1: none yet
   std::size_t total_beams_ = 0;
