@@ -18,6 +18,16 @@ namespace docksim {
 namespace {
 
 btVector3 to_bt(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+
+// Bullet's default pools hold 4096 contact manifolds and 4096 collision algorithms (about 5 MB,
+// zeroed, per world); one hull against a few static bodies needs tens. Beyond a pool Bullet
+// allocates from the heap, so this changes memory and set-up time only, never a result.
+btDefaultCollisionConstructionInfo small_pools() {
+  btDefaultCollisionConstructionInfo info;
+  info.m_defaultMaxPersistentManifoldPoolSize = 256;
+  info.m_defaultMaxCollisionAlgorithmPoolSize = 256;
+  return info;
+}
 Vec3 from_bt(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
 
 }  // namespace
@@ -26,7 +36,7 @@ struct PhysicsWorld::Impl {
   // The hull against mesh triangles: docksim's exact, speculative pair test (capsule_triangle.h),
   // registered in the dispatcher below (declared first: the dispatcher keeps pointers to them).
   HullMeshAlgorithm::CreateFunc hull_mesh, mesh_hull;
-  btDefaultCollisionConfiguration config;
+  btDefaultCollisionConfiguration config{small_pools()};
   btCollisionDispatcher dispatcher{&config};
   btDbvtBroadphase broadphase;
   btSequentialImpulseConstraintSolver solver;
