@@ -256,8 +256,8 @@ void TrainingRun::report() {
   o_.on_progress(p);
 }
 
-// ---- collect: act, every environment steps in parallel (one VecEnv on pool_: environment i on
-//      worker i mod T), then in order the bookkeeping; the episodes that ended are restarted,
+// ---- collect: act, every environment steps in parallel (one VecEnv on pool_, vec_env.h), then
+//      in order the bookkeeping; the episodes that ended are restarted,
 //      each with its own seed, in parallel too -------------------------------------------------
 void TrainingRun::collect() {
   agent_->act(obs_, actions_);

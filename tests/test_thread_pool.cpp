@@ -54,3 +54,30 @@ TEST(ThreadPool, RethrowsAWorkersExceptionAndStaysUsable) {
   EXPECT_EQ(count.load(), 5);
   EXPECT_THROW(ThreadPool(0), std::invalid_argument);
 }
+
+// run_dynamic: every index exactly once too, mixed with run() on the same pool, and uneven jobs
+// balance — with one job 100 times longer than the rest, the other worker takes the rest
+// (static shares would give it only every other index).
+TEST(ThreadPool, DynamicScheduleRunsEveryIndexOnceAndBalancesUnevenJobs) {
+  for (int workers : {1, 2, 3}) {
+    ThreadPool pool(workers);
+    for (int round = 0; round < 3000; ++round) {
+      const int n = round % 9;
+      std::vector<std::atomic<int>> hits(static_cast<std::size_t>(n));
+      auto job = [&](int i) { hits[static_cast<std::size_t>(i)].fetch_add(1); };
+      if (round % 2) pool.run_dynamic(n, job);
+      else pool.run(n, job);
+      for (int i = 0; i < n; ++i) ASSERT_EQ(hits[static_cast<std::size_t>(i)].load(), 1) << workers << " " << round;
+    }
+  }
+  ThreadPool pool(2);
+  std::vector<std::thread::id> who(12);
+  pool.run_dynamic(12, [&](int i) {
+    who[static_cast<std::size_t>(i)] = std::this_thread::get_id();
+    std::this_thread::sleep_for(std::chrono::milliseconds(i == 0 ? 100 : 1));
+  });
+  int with_job0 = 0;
+  for (const auto& id : who) with_job0 += id == who[0];
+  EXPECT_LE(with_job0, 3) << "the worker with the long job took few others";
+  EXPECT_THROW(pool.run_dynamic(4, [](int i) { if (i == 3) throw std::runtime_error("job 3"); }), std::runtime_error);
+}

@@ -1,7 +1,7 @@
 // docksim — a fixed pool of worker threads for data-parallel loops, deterministic by design:
 // run(n, job) calls job(i) for every i in [0, n), worker t taking i = t, t + T, t + 2T, ...
 // (T workers, the calling thread is worker 0), and returns when all are done, rethrowing the
-// first exception. Which worker runs an index depends only on the index and T, and jobs that
+// first exception; run_dynamic(n, job) the same with the indices taken in turn as workers free up. Which worker runs an index depends only on the index and T, and jobs that
 // share nothing give the same results for any T (the vector environment, the trainer's
 // environments, the twin critics). Hand-overs spin briefly before they sleep (thread_pool.cpp).
 #pragma once
@@ -26,9 +26,15 @@ class ThreadPool {
 
   int size() const { return workers_; }
   void run(int n, const std::function<void(int)>& job);
+  // The same, but the workers take the next index as they finish one (an atomic counter), so
+  // uneven jobs balance: for jobs that do not depend on which worker runs them (the vector
+  // environment's steps, whose cost varies 100-fold between free water and contact). Which
+  // worker runs an index then varies from run to run; what a job computes must not.
+  void run_dynamic(int n, const std::function<void(int)>& job);
 
  private:
   void worker(int t);
+  void dispatch(int n, const std::function<void(int)>& job, bool dynamic);
 
   int workers_ = 1;
   std::vector<std::thread> threads_;
@@ -37,6 +43,8 @@ class ThreadPool {
   std::condition_variable cv_start_, cv_done_;
   const std::function<void(int)>* job_ = nullptr;
   int n_ = 0;
+  bool dynamic_ = false;          // this run's schedule (published with generation_)
+  std::atomic<int> next_{0};      // run_dynamic: the next index to take
   std::atomic<std::uint64_t> generation_{0};
   std::atomic<int> pending_{0};
   bool stop_ = false;  // guarded by mu_

@@ -13,11 +13,14 @@
 // AutoresetMode::kDisabled (Gymnasium 1.1's AutoresetMode.DISABLED): nothing is reset by step();
 // the caller resets the environments that ended with reset_some(which, seeds) — the trainer,
 // which seeds every training episode itself — and stepping an ended one throws.
-// Environment i always runs on the same worker (i mod T), and environments share nothing, so
-// results are bit-identical to stepping the N environments one after another, for any T.
+// Environments share nothing but the compiled task (docking_model.h, read-only), so results are
+// bit-identical to stepping the N environments one after another, for any number of threads T;
+// the workers take the environments in turn as they free up (ThreadPool::run_dynamic), which
+// balances batches where some environments are in contact and others in free water.
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <span>
@@ -78,13 +81,14 @@ class VecEnv {
   const std::vector<VecStep>& step_flat(std::span<const double> actions);
 
  private:
+  void run_each(const std::function<void(int)>& job);  // job(i) for every environment, in parallel
   template <class ActionOf>
   const std::vector<VecStep>& step_each(const ActionOf& action_of);
 
   std::vector<std::unique_ptr<Env>> envs_;
   std::vector<VecStep> out_;
   std::unique_ptr<ThreadPool> own_pool_;  // the scenario constructor's; null on a caller's pool
-  ThreadPool* pool_ = nullptr;            // environment i runs on worker i mod T
+  ThreadPool* pool_ = nullptr;            // the workers (run_dynamic)
   AutoresetMode autoreset_ = AutoresetMode::kSameStep;
   std::vector<char> ended_;               // the env's episode ended in its last step
 };

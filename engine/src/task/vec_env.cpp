@@ -34,8 +34,12 @@ VecEnv::VecEnv(const EnvFactory& make_env, int num_envs, ThreadPool& pool, Autor
 
 VecEnv::~VecEnv() = default;
 
+// Environments share nothing, so which worker steps one does not matter: they are taken in turn
+// as workers free up (a step in contact costs up to 100 free-water steps).
+void VecEnv::run_each(const std::function<void(int)>& job) { pool_->run_dynamic(size(), job); }
+
 const std::vector<VecStep>& VecEnv::reset(std::uint64_t seed) {
-  pool_->run(size(), [&](int i) {
+  run_each([&](int i) {
     VecStep& o = out_[static_cast<std::size_t>(i)];
     o = VecStep{};
     o.result = envs_[static_cast<std::size_t>(i)]->reset(seed + static_cast<std::uint64_t>(i));
@@ -45,7 +49,7 @@ const std::vector<VecStep>& VecEnv::reset(std::uint64_t seed) {
 }
 
 const std::vector<VecStep>& VecEnv::reset() {
-  pool_->run(size(), [&](int i) {
+  run_each([&](int i) {
     VecStep& o = out_[static_cast<std::size_t>(i)];
     o = VecStep{};
     o.result = envs_[static_cast<std::size_t>(i)]->reset();
@@ -68,7 +72,7 @@ const std::vector<VecStep>& VecEnv::reset_some(std::span<const int> which,
   // Environment which[j] still runs on worker which[j] mod T: job i resets it if it is listed.
   std::vector<int> slot(envs_.size(), -1);
   for (std::size_t j = 0; j < which.size(); ++j) slot[static_cast<std::size_t>(which[j])] = static_cast<int>(j);
-  pool_->run(size(), [&](int i) {
+  run_each([&](int i) {
     const auto k = static_cast<std::size_t>(i);
     if (slot[k] < 0) return;
     VecStep& o = out_[k];
@@ -86,7 +90,7 @@ const std::vector<VecStep>& VecEnv::step_each(const ActionOf& action_of) {
       if (ended_[static_cast<std::size_t>(i)])
         throw std::logic_error(fmt::format("environment {} is stepped after its episode ended without a reset "
                                            "(AutoresetMode::kDisabled: reset it with reset_some)", i));
-  pool_->run(size(), [&](int i) {
+  run_each([&](int i) {
     const auto k = static_cast<std::size_t>(i);
     VecStep& o = out_[k];
     switch (autoreset_) {

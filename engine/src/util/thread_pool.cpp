@@ -66,7 +66,11 @@ void ThreadPool::worker(int t) {
     const int n = n_;
     std::exception_ptr err;
     try {
-      for (int i = t; i < n; i += workers_) (*job)(i);
+      if (dynamic_) {
+        for (int i; (i = next_.fetch_add(1, std::memory_order_relaxed)) < n;) (*job)(i);
+      } else {
+        for (int i = t; i < n; i += workers_) (*job)(i);
+      }
     } catch (...) {
       err = std::current_exception();
     }
@@ -81,13 +85,19 @@ void ThreadPool::worker(int t) {
   }
 }
 
-void ThreadPool::run(int n, const std::function<void(int)>& job) {
+void ThreadPool::run(int n, const std::function<void(int)>& job) { dispatch(n, job, false); }
+
+void ThreadPool::run_dynamic(int n, const std::function<void(int)>& job) { dispatch(n, job, true); }
+
+void ThreadPool::dispatch(int n, const std::function<void(int)>& job, bool dynamic) {
   if (workers_ == 1 || n <= 1) {  // nothing to share out
     for (int i = 0; i < n; ++i) job(i);
     return;
   }
   job_ = &job;  // published to the workers by the release increment of generation_
   n_ = n;
+  dynamic_ = dynamic;
+  next_.store(0, std::memory_order_relaxed);
   error_ = nullptr;
   pending_.store(workers_ - 1, std::memory_order_relaxed);
   {
@@ -97,7 +107,11 @@ void ThreadPool::run(int n, const std::function<void(int)>& job) {
   cv_start_.notify_all();
   std::exception_ptr err;
   try {
-    for (int i = 0; i < n; i += workers_) job(i);
+    if (dynamic) {
+      for (int i; (i = next_.fetch_add(1, std::memory_order_relaxed)) < n;) job(i);
+    } else {
+      for (int i = 0; i < n; i += workers_) job(i);
+    }
   } catch (...) {
     err = std::current_exception();
   }
