@@ -1,9 +1,11 @@
 // docksim — a fixed pool of worker threads for data-parallel loops, deterministic by design:
 // run(n, job) calls job(i) for every i in [0, n), worker t taking i = t, t + T, t + 2T, ...
 // (T workers, the calling thread is worker 0), and returns when all are done, rethrowing the
-// first exception; run_dynamic(n, job) the same with the indices taken in turn as workers free up. Which worker runs an index depends only on the index and T, and jobs that
-// share nothing give the same results for any T (the vector environment, the trainer's
-// environments, the twin critics). Hand-overs spin briefly before they sleep (thread_pool.cpp).
+// first exception. With run(), which worker runs an index depends only on the index and T (the
+// twin critics use it); run_dynamic(n, job) hands the indices out in
+// turn as workers free up (the vector environment and so the trainer's environments). Jobs that
+// share nothing give the same results for any T and either schedule. Hand-overs spin briefly
+// before they sleep (thread_pool.cpp).
 #pragma once
 
 #include <atomic>
