@@ -285,10 +285,7 @@ void PpoAgent::check_parameters_identical() {
 // ---- checkpoints ----------------------------------------------------------------------------
 // Every tensor of the networks and the optimiser, named, in file order: the one list save and load walk.
 std::vector<nn::TensorView<float>> PpoAgent::checkpoint_tensors() {
-  std::vector<nn::TensorView<float>> all;
-  for (auto&& part : {policy_.tensors("ppo.policy."), value_.tensors("ppo.value."), opt_.state_tensors("ppo.opt.")})
-    all.insert(all.end(), part.begin(), part.end());
-  return all;
+  return nn::joined<float>({policy_.tensors("ppo.policy."), value_.tensors("ppo.value."), opt_.state_tensors("ppo.opt.")});
 }
 
 void PpoAgent::save(Archive& ar) {

@@ -142,12 +142,10 @@ void SacAgent::update() {
 // ---- checkpoints ----------------------------------------------------------------------------
 // Every tensor of the agent's state, named, in file order: the one list save and load walk.
 std::vector<nn::TensorView<float>> SacAgent::checkpoint_tensors() {
-  std::vector<nn::TensorView<float>> all;
-  for (auto&& part : {policy_.tensors("sac.policy."), q1_.tensors("sac.q1."), q2_.tensors("sac.q2."),
+  auto all = nn::joined<float>({policy_.tensors("sac.policy."), q1_.tensors("sac.q1."), q2_.tensors("sac.q2."),
                       q1_target_.tensors("sac.q1_target."), q2_target_.tensors("sac.q2_target."),
                       actor_opt_.state_tensors("sac.actor_opt."), critic_opt_.state_tensors("sac.critic_opt."),
-                      alpha_opt_.state_tensors("sac.alpha_opt.")})
-    all.insert(all.end(), part.begin(), part.end());
+                      alpha_opt_.state_tensors("sac.alpha_opt.")});
   all.push_back({"sac.log_alpha", 1, 1, log_alpha_.data()});
   return all;
 }

@@ -127,12 +127,9 @@ void Td3Agent::update() {
 // ---- checkpoints ----------------------------------------------------------------------------
 // Every tensor of the agent's state, named, in file order: the one list save and load walk.
 std::vector<nn::TensorView<float>> Td3Agent::checkpoint_tensors() {
-  std::vector<nn::TensorView<float>> all;
-  for (auto&& part : {actor_.tensors("td3.actor."), actor_target_.tensors("td3.actor_target."), q1_.tensors("td3.q1."),
+  return nn::joined<float>({actor_.tensors("td3.actor."), actor_target_.tensors("td3.actor_target."), q1_.tensors("td3.q1."),
                       q2_.tensors("td3.q2."), q1_target_.tensors("td3.q1_target."), q2_target_.tensors("td3.q2_target."),
-                      actor_opt_.state_tensors("td3.actor_opt."), critic_opt_.state_tensors("td3.critic_opt.")})
-    all.insert(all.end(), part.begin(), part.end());
-  return all;
+                      actor_opt_.state_tensors("td3.actor_opt."), critic_opt_.state_tensors("td3.critic_opt.")});
 }
 
 void Td3Agent::save(Archive& ar) {

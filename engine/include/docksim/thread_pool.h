@@ -37,6 +37,7 @@ class ThreadPool {
  private:
   void worker(int t);
   void dispatch(int n, const std::function<void(int)>& job, bool dynamic);
+  void take(int t, int n, const std::function<void(int)>& job);
 
   int workers_ = 1;
   std::vector<std::thread> threads_;

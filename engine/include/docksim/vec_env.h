@@ -82,6 +82,8 @@ class VecEnv {
 
  private:
   void run_each(const std::function<void(int)>& job);  // job(i) for every environment, in parallel
+  const std::vector<VecStep>& reset_all(std::optional<std::uint64_t> base);
+  void reset_one(std::size_t k, std::optional<std::uint64_t> seed);  // out_[k]: the new episode's first
   template <class ActionOf>
   const std::vector<VecStep>& step_each(const ActionOf& action_of);
 

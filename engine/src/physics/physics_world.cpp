@@ -19,6 +19,8 @@ namespace {
 
 btVector3 to_bt(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
 
+Vec3 from_bt(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
+
 // Bullet's default pools hold 4096 contact manifolds and 4096 collision algorithms (about 5 MB,
 // zeroed, per world); one hull against a few static bodies needs tens. Beyond a pool Bullet
 // allocates from the heap, so this changes memory and set-up time only, never a result.
@@ -28,7 +30,6 @@ btDefaultCollisionConstructionInfo small_pools() {
   info.m_defaultMaxCollisionAlgorithmPoolSize = 256;
   return info;
 }
-Vec3 from_bt(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
 
 }  // namespace
 

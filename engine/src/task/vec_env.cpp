@@ -38,47 +38,42 @@ VecEnv::~VecEnv() = default;
 // as workers free up (a step in contact costs up to 100 free-water steps).
 void VecEnv::run_each(const std::function<void(int)>& job) { pool_->run_dynamic(size(), job); }
 
-const std::vector<VecStep>& VecEnv::reset(std::uint64_t seed) {
+const std::vector<VecStep>& VecEnv::reset(std::uint64_t seed) { return reset_all(seed); }
+
+const std::vector<VecStep>& VecEnv::reset() { return reset_all(std::nullopt); }
+
+// Every environment: environment i re-seeded with base + i, or (no base) continuing its RNG.
+const std::vector<VecStep>& VecEnv::reset_all(std::optional<std::uint64_t> base) {
   run_each([&](int i) {
-    VecStep& o = out_[static_cast<std::size_t>(i)];
-    o = VecStep{};
-    o.result = envs_[static_cast<std::size_t>(i)]->reset(seed + static_cast<std::uint64_t>(i));
-    ended_[static_cast<std::size_t>(i)] = 0;
+    const auto k = static_cast<std::size_t>(i);
+    reset_one(k, base ? std::optional<std::uint64_t>(*base + k) : std::nullopt);
   });
   return out_;
 }
 
-const std::vector<VecStep>& VecEnv::reset() {
-  run_each([&](int i) {
-    VecStep& o = out_[static_cast<std::size_t>(i)];
-    o = VecStep{};
-    o.result = envs_[static_cast<std::size_t>(i)]->reset();
-    ended_[static_cast<std::size_t>(i)] = 0;
-  });
-  return out_;
+void VecEnv::reset_one(std::size_t k, std::optional<std::uint64_t> seed) {
+  VecStep& o = out_[k];
+  o = VecStep{};
+  o.result = envs_[k]->reset(seed);
+  ended_[k] = 0;
 }
 
 const std::vector<VecStep>& VecEnv::reset_some(std::span<const int> which,
                                                std::span<const std::optional<std::uint64_t>> seeds) {
   if (seeds.size() != which.size())
     throw std::invalid_argument(fmt::format("reset_some: {} environments but {} seeds", which.size(), seeds.size()));
-  std::vector<char> seen(envs_.size(), 0);
-  for (int i : which) {
+  std::vector<int> slot(envs_.size(), -1);  // environment k is which[slot[k]], or not listed (-1)
+  for (std::size_t j = 0; j < which.size(); ++j) {
+    const int i = which[j];
     if (i < 0 || i >= size())
       throw std::invalid_argument(fmt::format("reset_some: environment {} out of range [0, {})", i, size()));
-    if (seen[static_cast<std::size_t>(i)]++)
+    if (slot[static_cast<std::size_t>(i)] >= 0)
       throw std::invalid_argument(fmt::format("reset_some: environment {} given twice", i));
+    slot[static_cast<std::size_t>(i)] = static_cast<int>(j);
   }
-  // Environment which[j] still runs on worker which[j] mod T: job i resets it if it is listed.
-  std::vector<int> slot(envs_.size(), -1);
-  for (std::size_t j = 0; j < which.size(); ++j) slot[static_cast<std::size_t>(which[j])] = static_cast<int>(j);
   run_each([&](int i) {
     const auto k = static_cast<std::size_t>(i);
-    if (slot[k] < 0) return;
-    VecStep& o = out_[k];
-    o = VecStep{};
-    o.result = envs_[k]->reset(seeds[static_cast<std::size_t>(slot[k])]);
-    ended_[k] = 0;
+    if (slot[k] >= 0) reset_one(k, seeds[static_cast<std::size_t>(slot[k])]);
   });
   return out_;
 }

@@ -66,11 +66,7 @@ void ThreadPool::worker(int t) {
     const int n = n_;
     std::exception_ptr err;
     try {
-      if (dynamic_) {
-        for (int i; (i = next_.fetch_add(1, std::memory_order_relaxed)) < n;) (*job)(i);
-      } else {
-        for (int i = t; i < n; i += workers_) (*job)(i);
-      }
+      take(t, n, *job);
     } catch (...) {
       err = std::current_exception();
     }
@@ -82,6 +78,15 @@ void ThreadPool::worker(int t) {
       std::lock_guard<std::mutex> lock(mu_);
       cv_done_.notify_one();
     }
+  }
+}
+
+// Worker t's share of this run: every T-th index from t, or the next free index until none is left.
+void ThreadPool::take(int t, int n, const std::function<void(int)>& job) {
+  if (dynamic_) {
+    for (int i; (i = next_.fetch_add(1, std::memory_order_relaxed)) < n;) job(i);
+  } else {
+    for (int i = t; i < n; i += workers_) job(i);
   }
 }
 
@@ -107,11 +112,7 @@ void ThreadPool::dispatch(int n, const std::function<void(int)>& job, bool dynam
   cv_start_.notify_all();
   std::exception_ptr err;
   try {
-    if (dynamic) {
-      for (int i; (i = next_.fetch_add(1, std::memory_order_relaxed)) < n;) job(i);
-    } else {
-      for (int i = 0; i < n; i += workers_) job(i);
-    }
+    take(0, n, job);
   } catch (...) {
     err = std::current_exception();
   }

@@ -11,8 +11,10 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <initializer_list>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace docksim::nn {
 
@@ -52,6 +54,14 @@ struct TensorView {
   Index cols = 0;
   T* data = nullptr;
 };
+
+// Several modules' views as one list, in the given order (what an agent's checkpoint walks).
+template <typename T>
+std::vector<TensorView<T>> joined(std::initializer_list<std::vector<TensorView<T>>> parts) {
+  std::vector<TensorView<T>> all;
+  for (const auto& part : parts) all.insert(all.end(), part.begin(), part.end());
+  return all;
+}
 
 // What an optimiser updates: size values and their gradient, both owned by a module. The
 // pointers stay valid as long as the module lives and is not moved or resized.
