@@ -3,6 +3,7 @@
 // failed here, or has been waited for while another executor held it. With MPI every rank runs
 // this pool over the same cells (starting at different ones); the claims share them out.
 // Rank 0 prints the progress of the whole sweep, read from the sweep directory.
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -38,7 +39,8 @@ std::string duration(double s) {
 }
 
 // The sweep's progress line: cells, steps, and an ETA from the steps trained since this
-// process started (evaluations and start-up included in the rate, so the ETA is honest).
+// process started (evaluations and start-up included in the rate, so the ETA is honest; a
+// resumed cell's steps between its checkpoint and its last log line count once, as redone).
 class SweepProgress {
  public:
   explicit SweepProgress(const SweepContext& ctx) : ctx_(ctx), tty_(isatty(2)), start_(Clock::now()) {
@@ -49,6 +51,9 @@ class SweepProgress {
   void update(bool force = false) {
     const auto s = sweep::sweep_status(ctx_.cells, ctx_.out, ctx_.spec.eval, &done_);
     const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
+    // A cell resumed from its checkpoint counts again from the checkpoint's step, below its last
+    // logged one: the steps lost that way are not progress of this process (nor negative).
+    steps_at_start_ = std::min(steps_at_start_, s.steps_done);
     const double rate = static_cast<double>(s.steps_done - steps_at_start_) / std::max(1e-9, elapsed);
     const double eta = rate > 0 ? static_cast<double>(s.steps_total - s.steps_done) / rate : NAN;
     const bool changed = s.done != last_done_;
