@@ -43,16 +43,22 @@ void BM_Docksim(benchmark::State& st, const char* name) {
   env.reset(0);
   std::vector<double> a(env.action_space().size());
   int k = 0;
+  double free_steps = 0.0, free_substeps = 0.0;
   for (auto _ : st) {
     if (k % kHold == 0)
       for (auto& x : a) x = uniform(rng, -1.0, 1.0);
     const StepResult r = env.step(a);
+    free_steps += env.state().free_step ? 1.0 : 0.0;
+    free_substeps += env.state().free_substeps;
     if (++k == kEpisode || r.terminated || r.truncated) {
       env.reset();
       k = 0;
     }
   }
   st.counters["control_steps"] = benchmark::Counter(static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
+  st.counters["free_share"] = free_steps / static_cast<double>(st.iterations());  // steps on the free path
+  st.counters["free_substep_share"] =  // substeps on it, also in steps near the station
+      free_substeps / (static_cast<double>(st.iterations()) * env.model().substeps_per_control);
 }
 
 // The MuJoCo model of the vehicle and three walls; planar or with a free joint.

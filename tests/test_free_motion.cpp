@@ -1,7 +1,8 @@
 // The free-water path (simulator.h, free_motion.h) gives bit for bit the trajectory of Bullet's
 // world: whole episodes with and without it — free water, the approach, the contacts in the
 // funnel — compared state by state with memcmp, planar and 6 DOF, with a current; and it is
-// taken in free water and left near the station.
+// taken in free water and left near the station, where steps run substep by substep (free while
+// the hull is clear, Bullet when it is near).
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -29,6 +30,7 @@ bool same_bits(const BodyState& a, const BodyState& b) {
 
 struct Count {
   int steps = 0, free = 0, contacts = 0;
+  int mixed = 0;  // steps near the station that ran some substeps free and some through Bullet
 };
 
 // Baseline episodes (they dock, touching the cone) and random-action episodes, both ways.
@@ -53,7 +55,11 @@ Count compare(const std::string& name, bool random_actions) {
       rb = bullet.step(a);
       ++n.steps;
       n.free += fast.state().free_step;
+      const int substeps = fast.model().substeps_per_control, free_substeps = fast.state().free_substeps;
+      if (fast.state().free_step) EXPECT_EQ(free_substeps, substeps);
+      n.mixed += free_substeps > 0 && free_substeps < substeps;
       EXPECT_FALSE(bullet.state().free_step);
+      EXPECT_EQ(bullet.state().free_substeps, 0);
       EXPECT_TRUE(same_bits(fast.state().body, bullet.state().body)) << name << " seed " << seed << " step " << rf.info.steps;
       EXPECT_EQ(rf.obs, rb.obs);
       EXPECT_EQ(rf.reward, rb.reward);
@@ -73,6 +79,7 @@ TEST(FreeMotion, BitIdenticalToBulletThroughDockingEpisodes) {
     const Count n = compare(name, false);
     EXPECT_GT(n.free, n.steps / 3) << name << ": the free path carries the approach";
     EXPECT_LT(n.free, n.steps) << name << ": and Bullet the docking";
+    EXPECT_GT(n.mixed, 0) << name << ": near the station, free substeps until the hull is close";
     EXPECT_GT(n.contacts, 0) << name;
   }
 }

@@ -22,7 +22,12 @@
 // after every substep at least 5 cm from the bounds of every station cell, obstacle and the
 // seabed), the substeps skip Bullet's collision machinery (free_motion.h): the same operations
 // on the same body, bit for bit the same result, several times faster. A step that comes near
-// is redone through Bullet from the state before it. SimDef::free_motion = false turns it off.
+// is redone from the state before it substep by substep: each substep whose start is clear of
+// every cell by 5 cm plus the distance the hull can travel in it (the reach of Bullet's
+// speculative contacts) still runs free, the others run through Bullet's world, so an approach
+// pays for Bullet only while the hull is within centimetres of the station. Bullet finds a
+// substep's contacts at its start pose; a substep that starts that clear gets none, so each
+// free substep is Bullet's own. SimDef::free_motion = false turns it off.
 #pragma once
 
 #include <memory>
@@ -61,9 +66,13 @@ class Simulator {
 
  private:
   static constexpr double kClearance = 0.05;  // [m] free water: the hull this far from every static body
-  // The substeps of one control step, through Bullet's world or the free path; false if the
-  // state diverged. swept (free path) grows to the hull's bounds after every substep.
-  bool run_substeps(State& s, bool free, Eigen::AlignedBox3d* swept);
+  // How the substeps of a control step run: all free (the caller checks the swept bounds), all
+  // through Bullet's world, or each on its own (free when its start is clear, substep_clear).
+  enum class Path { kFree, kBullet, kMixed };
+  // The substeps of one control step; false if the state diverged. swept (kFree) grows to the
+  // hull's bounds after every substep.
+  bool run_substeps(State& s, Path path, Eigen::AlignedBox3d* swept);
+  bool substep_clear(const BodyState& b) const;  // no contact can arise in a substep from b
   void mark_diverged(State& s) const;  // s back to saved_, status kDiverged, s's warning kept
   Eigen::AlignedBox3d hull_box(const BodyState& b) const;   // the hull capsule's bounds [m]
   Eigen::AlignedBox3d reach_box(const BodyState& b) const;  // where it might get this step
@@ -71,6 +80,7 @@ class Simulator {
   std::shared_ptr<const Model> model_;
   std::unique_ptr<PhysicsWorld> world_;
   double max_accel_ = 0.0;  // [m/s^2] reach_box's bound
+  double lever_ = 0.0;      // [m] bound on any hull point's distance from the body origin
   State saved_;             // the state at the step's start: to redo a free step with Bullet, and what a diverged step leaves
 };
 

@@ -56,6 +56,7 @@ struct State {
   Vec3 current_W = Vec3::Zero();   // current velocity now [m/s]
   bool touching = false;           // in contact at the end of the last substep
   bool free_step = false;          // the last control step ran the free-water path (simulator.h)
+  int free_substeps = 0;           // of its substeps, how many (all of them when free_step)
   std::vector<ContactEvent> contact_events;  // contacts that began during the last control step
   double contact_impulse = 0.0;    // sum of normal impulses over the last control step [N s]
   double max_contact_impulse = 0.0; // largest contact impulse of one substep in the last control

@@ -110,7 +110,7 @@ namespace {
 class CapsuleContacts : public btTriangleCallback {
  public:
   CapsuleContacts(const btVector3& p0, const btVector3& p1, btScalar radius, btScalar margin, btScalar threshold,
-                  const btTransform& X_mesh, const std::vector<btVector4>* planes, bool swapped,
+                  const btTransform& X_mesh, const std::vector<TrianglePlanes>* planes, bool swapped,
                   btManifoldResult* result)
       : p0_(p0), p1_(p1), margin_(margin), reach_(radius + margin), threshold_(threshold), X_(X_mesh),
         p0_local_(X_mesh.invXform(p0)), p1_local_(X_mesh.invXform(p1)), planes_(planes), swapped_(swapped),
@@ -121,8 +121,9 @@ class CapsuleContacts : public btTriangleCallback {
     // Early out, in the mesh's frame: both ends of the axis far on the same side of the plane.
     btVector3 n_local;
     btScalar offset;
-    if (planes_) {
-      const btVector4& pl = (*planes_)[static_cast<std::size_t>(index)];
+    const TrianglePlanes* planes = planes_ ? &(*planes_)[static_cast<std::size_t>(index)] : nullptr;
+    if (planes) {
+      const btVector4& pl = planes->face;
       n_local.setValue(pl.x(), pl.y(), pl.z());
       offset = pl.w();
     } else {
@@ -134,6 +135,21 @@ class CapsuleContacts : public btTriangleCallback {
     }
     const btScalar e0 = n_local.dot(p0_local_) + offset, e1 = n_local.dot(p1_local_) + offset;
     if ((e0 > far && e1 > far) || (e0 < -far && e1 < -far)) return;
+    if (planes) {
+      // A lower bound of the axis's distance to the triangle: off its plane by at least
+      // `normal` (both ends on one side) and, in the plane, beyond an edge by at least
+      // `outside` (both ends beyond it); the two are orthogonal, so the distance is at least
+      // their hypotenuse. Past the reach (with room for rounding, so a triangle the exact test
+      // would keep is never skipped) the triangle is skipped.
+      const btScalar normal = (e0 > 0) == (e1 > 0) ? btMin(std::fabs(e0), std::fabs(e1)) : btScalar(0);
+      btScalar outside = 0;
+      for (const btVector4& pl : planes->edge) {
+        const btVector3 m(pl.x(), pl.y(), pl.z());
+        outside = btMax(outside, btMin(m.dot(p0_local_) + pl.w(), m.dot(p1_local_) + pl.w()));
+      }
+      const btScalar beyond = far + btScalar(1e-9);
+      if (normal * normal + outside * outside > beyond * beyond) return;
+    }
     const btVector3 a = X_ * tri[0], b = X_ * tri[1], c = X_ * tri[2];
     const btVector3 n = X_.getBasis() * n_local;
     btVector3 s, t, q0, q1;
@@ -207,22 +223,29 @@ class CapsuleContacts : public btTriangleCallback {
   btScalar margin_, reach_, threshold_;
   const btTransform& X_;
   btVector3 p0_local_, p1_local_;
-  const std::vector<btVector4>* planes_;
+  const std::vector<TrianglePlanes>* planes_;
   bool swapped_;
   btManifoldResult* result_;
 };
 
 }  // namespace
 
-std::vector<btVector4> triangle_planes(const btStridingMeshInterface& mesh) {
+std::vector<TrianglePlanes> triangle_planes(const btStridingMeshInterface& mesh) {
   struct Collect : public btInternalTriangleIndexCallback {
-    std::vector<btVector4> planes;
+    std::vector<TrianglePlanes> planes;
     void internalProcessTriangleIndex(btVector3* t, int, int index) override {
       btVector3 n = (t[1] - t[0]).cross(t[2] - t[0]);
       const btScalar len = n.length();
       n = len > 0 ? n / len : btVector3(0, 0, 0);
       if (planes.size() <= static_cast<std::size_t>(index)) planes.resize(static_cast<std::size_t>(index) + 1);
-      planes[static_cast<std::size_t>(index)] = btVector4(n.x(), n.y(), n.z(), -n.dot(t[0]));
+      TrianglePlanes& p = planes[static_cast<std::size_t>(index)];
+      p.face = btVector4(n.x(), n.y(), n.z(), -n.dot(t[0]));
+      for (int i = 0; i < 3; ++i) {  // (b - a) x n points out of the triangle across edge ab
+        btVector3 m = (t[(i + 1) % 3] - t[i]).cross(n);
+        const btScalar m_len = m.length();
+        m = m_len > 0 ? m / m_len : btVector3(0, 0, 0);  // degenerate: never skips
+        p.edge[i] = btVector4(m.x(), m.y(), m.z(), -m.dot(t[i]));
+      }
     }
   } collect;
   const btVector3 big(BT_LARGE_FLOAT, BT_LARGE_FLOAT, BT_LARGE_FLOAT);
@@ -284,7 +307,7 @@ void HullMeshAlgorithm::processCollision(const btCollisionObjectWrapper* body0, 
     hi += btVector3(grow, grow, grow);
     result->setPersistentManifold(mf);
     CapsuleContacts contacts(p0, p1, capsule->getRadius(), margin, threshold, X_mesh,
-                             static_cast<const std::vector<btVector4>*>(mesh->getUserPointer()), swapped_, result);
+                             static_cast<const std::vector<TrianglePlanes>*>(mesh->getUserPointer()), swapped_, result);
     mesh->processAllTriangles(&contacts, lo, hi);
     contacts.finish();
     result->refreshContactPoints();

@@ -6,9 +6,11 @@
 //   1. the query box: the capsule's bounds now and after the coming substep at its current
 //      velocity (v + w x r at its ends), grown by the contact threshold; the mesh's BVH gives
 //      the triangles in it;
-//   2. each triangle: first its plane (precomputed per mesh, triangle_planes() below, found
-//      through the shape's user pointer): both ends of the axis farther than the reach on one
-//      side and it is skipped; then, exactly: the closest points of the capsule's axis segment and the triangle
+//   2. each triangle: first its plane and its edges' planes (precomputed per mesh,
+//      triangle_planes() below, found through the shape's user pointer): both ends of the axis
+//      farther than the reach on one side of its plane, or beyond one edge's plane (the plane
+//      through the edge, perpendicular to the triangle), and it is skipped — it is farther than
+//      the reach, so this only saves the exact test; then, exactly: the closest points of the capsule's axis segment and the triangle
 //      (Ericson, Real-Time Collision Detection, 5.1); a contact where the capsule's surface
 //      (radius r) and the triangle's (its collision margin) are closer than the threshold:
 //      normal from the triangle towards the axis, depth = distance - r - margin (negative:
@@ -31,9 +33,15 @@
 
 namespace docksim {
 
-// The planes (unit normal, offset: n . p + offset = 0) of a mesh's triangles by index, in the
-// mesh's frame; a btConcaveShape's user pointer may point at them.
-std::vector<btVector4> triangle_planes(const btStridingMeshInterface& mesh);
+// A triangle's plane (unit normal, offset: n . p + offset = 0) and its edges' planes (unit
+// normal in the triangle's plane pointing out of it, offset), in the mesh's frame.
+struct TrianglePlanes {
+  btVector4 face;
+  btVector4 edge[3];
+};
+
+// The planes of a mesh's triangles by index; a btConcaveShape's user pointer may point at them.
+std::vector<TrianglePlanes> triangle_planes(const btStridingMeshInterface& mesh);
 
 class HullMeshAlgorithm : public btActivatingCollisionAlgorithm {
  public:

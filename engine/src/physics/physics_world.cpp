@@ -51,7 +51,7 @@ struct PhysicsWorld::Impl {
   // Static collision geometry (the station), one triangle-mesh body per Model::static_meshes.
   std::vector<std::unique_ptr<btTriangleMesh>> tri_meshes;
   std::vector<std::unique_ptr<btBvhTriangleMeshShape>> tri_shapes;
-  std::vector<std::unique_ptr<std::vector<btVector4>>> tri_planes;  // per shape, by triangle index
+  std::vector<std::unique_ptr<std::vector<TrianglePlanes>>> tri_planes;  // per shape, by triangle index
   std::vector<std::unique_ptr<btRigidBody>> statics;
   std::vector<Eigen::AlignedBox3d> static_boxes;  // bounds of their cells, margins included [m]
   SubstepHandler* handler = nullptr;
@@ -128,7 +128,7 @@ struct PhysicsWorld::Impl {
     }
     auto shape = std::make_unique<btBvhTriangleMeshShape>(tm.get(), /*useQuantizedAabbCompression=*/true);
     shape->setMargin(kMeshMargin);
-    tri_planes.push_back(std::make_unique<std::vector<btVector4>>(triangle_planes(*tm)));
+    tri_planes.push_back(std::make_unique<std::vector<TrianglePlanes>>(triangle_planes(*tm)));
     shape->setUserPointer(tri_planes.back().get());  // HullMeshAlgorithm's early out
     btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, shape.get(), btVector3(0, 0, 0));
     info.m_friction = 0.2;

@@ -88,6 +88,8 @@ Simulator::Simulator(std::shared_ptr<const Model> model)
   double thrust = 0;
   for (const auto& t : model_->vehicle.thrusters) thrust += t.max_thrust;
   max_accel_ = thrust / std::min({M(0, 0), M(1, 1), M(2, 2)}) + 2.0 / model_->sim.control_step;
+  const HullDef& hull = model_->vehicle.hull;
+  lever_ = hull.center_B.norm() + 0.5 * hull.length;
 }
 
 Simulator::~Simulator() = default;
@@ -142,7 +144,7 @@ void Simulator::step(State& s, std::span<const double> commands) {
   bool free = m.sim.free_motion && (!statics || world_->clear_of_statics(reach_box(s.body)));
   if (free) {
     Eigen::AlignedBox3d swept = statics ? hull_box(s.body) : Eigen::AlignedBox3d();
-    const bool ok = run_substeps(s, true, statics ? &swept : nullptr);
+    const bool ok = run_substeps(s, Path::kFree, statics ? &swept : nullptr);
     swept.extend(swept.min() - Vec3::Constant(kClearance)).extend(swept.max() + Vec3::Constant(kClearance));
     if (statics && (!ok || !world_->clear_of_statics(swept))) {
       s = saved_;
@@ -154,7 +156,7 @@ void Simulator::step(State& s, std::span<const double> commands) {
     }
   }
   s.free_step = free;
-  if (!free && !run_substeps(s, false, nullptr)) {
+  if (!free && !run_substeps(s, m.sim.free_motion ? Path::kMixed : Path::kBullet, nullptr)) {
     mark_diverged(s);
     return;
   }
@@ -169,7 +171,7 @@ void Simulator::mark_diverged(State& s) const {
   s.warning = std::move(why);
 }
 
-bool Simulator::run_substeps(State& s, bool free, Eigen::AlignedBox3d* swept) {
+bool Simulator::run_substeps(State& s, Path path, Eigen::AlignedBox3d* swept) {
   const Model& m = *model_;
   const BodyState before = s.body;
   const double h = m.sim.physics_step;
@@ -177,9 +179,12 @@ bool Simulator::run_substeps(State& s, bool free, Eigen::AlignedBox3d* swept) {
   s.contact_impulse = 0.0;
   s.max_contact_impulse = 0.0;
   s.contact_time = 0.0;
+  s.free_substeps = 0;
   SubstepStages stages(m, s);
   for (int k = 0; k < m.substeps_per_control; ++k) {
     const Vec3 v_before = s.body.v_half_W;
+    const bool free = path == Path::kFree || (path == Path::kMixed && substep_clear(s.body));
+    s.free_substeps += free;
     if (free) world_->free_substep(h, stages);  // thrusters -> current -> hydrodynamics -> integration
     else world_->substep(h, stages);            // the same through Bullet's world, with contacts
     world_->store(s.body);
@@ -220,6 +225,18 @@ Eigen::AlignedBox3d Simulator::hull_box(const BodyState& b) const {
   Eigen::AlignedBox3d box(c - e, c - e);
   box.extend(c + e);
   return {box.min() - Vec3::Constant(r), box.max() + Vec3::Constant(r)};
+}
+
+// Bullet finds a substep's contacts at its start pose, within its breaking threshold (2 cm,
+// under kClearance) plus the distance the capsules' ends can travel in the substep
+// (capsule_triangle.h: the speculative contacts); beyond that the substep adds no contact point
+// and every cached one is dropped (its points are body-fixed on the hull: a hull this far from
+// the mesh has them farther apart than the threshold allows), so it is the free substep.
+bool Simulator::substep_clear(const BodyState& b) const {
+  const double travel = model_->sim.physics_step * (b.v_half_W.norm() + b.w_half_W.norm() * lever_);
+  const Eigen::AlignedBox3d box = hull_box(b);
+  const Vec3 grow = Vec3::Constant(kClearance + travel);
+  return world_->clear_of_statics({box.min() - grow, box.max() + grow});
 }
 
 Eigen::AlignedBox3d Simulator::reach_box(const BodyState& b) const {
