@@ -149,12 +149,14 @@ TEST(Contacts, ResetForgetsTheLastEpisodesContacts) {
 
 // Continuous collision (speculative contacts, capsule_triangle.h): a hull held in the bore by a
 // strong current across it or along it stays out of the 20 mm walls. Deepest overlap of the
-// hull's surface with the tube (radius 0.17 m) and of the nose with the back plate's face.
+// hull's surface with the tube (radius 0.17 m) and of the nose with the back plate's face: at
+// most 5 mm (issue 13's bound up to 10 m/s; measured: none, the hull rests 2-3 mm off the walls,
+// their collision margin, up to 20 m/s), and the current does press it there (within 10 mm).
 TEST(Contacts, StrongCurrentsDoNotPushTheHullThroughTheWalls) {
   struct Case {
     double speed, bound;  // [m/s], [m]
   };
-  for (const Case c : {Case{2.0, 0.005}, Case{5.0, 0.005}, Case{10.0, 0.015}, Case{20.0, 0.030}}) {
+  for (const Case c : {Case{2.0, 0.005}, Case{5.0, 0.005}, Case{10.0, 0.005}, Case{20.0, 0.005}}) {
     for (int along = 0; along < 2; ++along) {
       ScenarioDef sd = test::scenario_from_yaml(
           "current.yaml", test::scenario_yaml("  workspace: {x: [-50, 50], y: [-50, 50]}\n  actuated: [surge, lat_rear, lat_front]\n"));
@@ -163,7 +165,7 @@ TEST(Contacts, StrongCurrentsDoNotPushTheHullThroughTheWalls) {
       DockingEnv env(std::make_shared<const ScenarioDef>(sd));
       env.reset_to(Vec3(-1.0 - env.model().vehicle.nose_B.x(), 0, 0), 0.0);  // nose 1 m deep on the axis
       const std::vector<double> idle = {0, 0, 0};
-      double deepest = 0;
+      double deepest = -1.0;  // signed: < 0 a gap, > 0 an overlap [m]
       for (int k = 0; k < 10; ++k) {
         env.step(idle);
         const BodyState& b = env.state().body;
@@ -175,6 +177,7 @@ TEST(Contacts, StrongCurrentsDoNotPushTheHullThroughTheWalls) {
         }
       }
       EXPECT_LE(deepest, c.bound) << c.speed << " m/s " << (along ? "along" : "across") << " the axis";
+      EXPECT_GT(deepest, -0.010) << c.speed << " m/s " << (along ? "along" : "across") << ": pressed against a wall";
     }
   }
 }
