@@ -10,11 +10,14 @@
 // sides: random commands in [-1, 1] held for 10 control steps, a reset every 150 steps (or
 // when docksim's episode ends first), starts from the scenario's spawn distribution.
 // Reported: time per control step; counter "control_steps" per second. bench/ratios.py prints
-// each benchmark's ratio to the first (docksim planar).
+// each benchmark's ratio to the first (docksim planar). BM_Interleaved runs both sides in
+// alternating blocks and reports the ratio of their CPU times (mujoco_over_docksim): the ratio
+// to quote on a machine whose speed drifts.
 #include <benchmark/benchmark.h>
 #include <mujoco/mujoco.h>
 
 #include <cmath>
+#include <ctime>
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
@@ -37,28 +40,42 @@ std::shared_ptr<const ScenarioDef> scenario(const char* name) {
       load_scenario(std::string(DOCKSIM_SOURCE_DIR) + "/scenarios/" + name + ".yaml"));
 }
 
-void BM_Docksim(benchmark::State& st, const char* name) {
-  DockingEnv env(scenario(name));
-  Rng rng(1);
-  env.reset(0);
-  std::vector<double> a(env.action_space().size());
-  int k = 0;
-  double free_steps = 0.0, free_substeps = 0.0;
-  for (auto _ : st) {
-    if (k % kHold == 0)
-      for (auto& x : a) x = uniform(rng, -1.0, 1.0);
-    const StepResult r = env.step(a);
-    free_steps += env.state().free_step ? 1.0 : 0.0;
-    free_substeps += env.state().free_substeps;
-    if (++k == kEpisode || r.terminated || r.truncated) {
-      env.reset();
-      k = 0;
+// docksim's side of the protocol: random commands held kHold steps, a reset every kEpisode steps
+// or when the episode ends first.
+class DocksimRunner {
+ public:
+  explicit DocksimRunner(const char* name) : env_(scenario(name)), rng_(1), a_(env_.action_space().size()) {
+    env_.reset(0);
+  }
+  void step() {
+    if (k_ % kHold == 0)
+      for (auto& x : a_) x = uniform(rng_, -1.0, 1.0);
+    const StepResult r = env_.step(a_);
+    free_steps += env_.state().free_step ? 1.0 : 0.0;
+    free_substeps += env_.state().free_substeps;
+    if (++k_ == kEpisode || r.terminated || r.truncated) {
+      env_.reset();
+      k_ = 0;
     }
   }
-  st.counters["control_steps"] = benchmark::Counter(static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
-  st.counters["free_share"] = free_steps / static_cast<double>(st.iterations());  // steps on the free path
-  st.counters["free_substep_share"] =  // substeps on it, also in steps near the station
-      free_substeps / (static_cast<double>(st.iterations()) * env.model().substeps_per_control);
+  const DockingEnv& env() const { return env_; }
+  double free_steps = 0.0, free_substeps = 0.0;
+
+ private:
+  DockingEnv env_;
+  Rng rng_;
+  std::vector<double> a_;
+  int k_ = 0;
+};
+
+void BM_Docksim(benchmark::State& st, const char* name) {
+  DocksimRunner ds(name);
+  for (auto _ : st) ds.step();
+  const double n = static_cast<double>(st.iterations());
+  st.counters["control_steps"] = benchmark::Counter(n, benchmark::Counter::kIsRate);
+  st.counters["free_share"] = ds.free_steps / n;  // steps on the free path
+  st.counters["free_substep_share"] =             // substeps on it, also in steps near the station
+      ds.free_substeps / (n * ds.env().model().substeps_per_control);
 }
 
 // The MuJoCo model of the vehicle and three walls; planar or with a free joint.
@@ -170,23 +187,65 @@ class MujocoPeer {
   Eigen::VectorXd T_;
 };
 
-void BM_Mujoco(benchmark::State& st, const char* name, bool six) {
-  DockingEnv env(scenario(name));  // for the model, the spawns and the actuated thrusters
-  MujocoPeer peer(env, six);
-  Rng rng(1);
-  peer.reset(rng);
-  std::vector<double> a(env.action_space().size());
-  int k = 0;
-  for (auto _ : st) {
-    if (k % kHold == 0)
-      for (auto& x : a) x = uniform(rng, -1.0, 1.0);
-    peer.step(a, env.actuated());
-    if (++k == kEpisode) {
-      peer.reset(rng);
-      k = 0;
+// The peer's side of the same protocol.
+class MujocoRunner {
+ public:
+  MujocoRunner(const char* name, bool six) : env_(scenario(name)), peer_(env_, six), rng_(1), a_(env_.action_space().size()) {
+    peer_.reset(rng_);
+  }
+  void step() {
+    if (k_ % kHold == 0)
+      for (auto& x : a_) x = uniform(rng_, -1.0, 1.0);
+    peer_.step(a_, env_.actuated());
+    if (++k_ == kEpisode) {
+      peer_.reset(rng_);
+      k_ = 0;
     }
   }
+
+ private:
+  DockingEnv env_;  // for the model, the spawns and the actuated thrusters
+  MujocoPeer peer_;
+  Rng rng_;
+  std::vector<double> a_;
+  int k_ = 0;
+};
+
+void BM_Mujoco(benchmark::State& st, const char* name, bool six) {
+  MujocoRunner mj(name, six);
+  for (auto _ : st) mj.step();
   st.counters["control_steps"] = benchmark::Counter(static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
+}
+
+double thread_cpu_s() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// Both sides in alternating blocks of kBlock control steps, each block timed in this thread's
+// CPU time: a machine that changes speed during the run (this VM's steal time did, by up to
+// 1.5x within minutes) slows both alike, so the ratio of the totals, "mujoco_over_docksim", is
+// the figure to quote; the separate benchmarks above run one after the other and are not.
+void BM_Interleaved(benchmark::State& st, const char* name, bool six) {
+  constexpr int kBlock = 300;
+  DocksimRunner ds(name);
+  MujocoRunner mj(name, six);
+  double t_ds = 0.0, t_mj = 0.0;
+  for (auto _ : st) {
+    const double t0 = thread_cpu_s();
+    for (int i = 0; i < kBlock; ++i) ds.step();
+    const double t1 = thread_cpu_s();
+    for (int i = 0; i < kBlock; ++i) mj.step();
+    const double t2 = thread_cpu_s();
+    t_ds += t1 - t0;
+    t_mj += t2 - t1;
+    st.SetIterationTime(t2 - t0);
+  }
+  const double steps = static_cast<double>(st.iterations()) * kBlock;
+  st.counters["docksim_us"] = 1e6 * t_ds / steps;
+  st.counters["mujoco_us"] = 1e6 * t_mj / steps;
+  st.counters["mujoco_over_docksim"] = t_mj / t_ds;
 }
 
 }  // namespace
@@ -195,5 +254,7 @@ BENCHMARK_CAPTURE(BM_Docksim, paper2d, "paper-2d");
 BENCHMARK_CAPTURE(BM_Mujoco, paper2d_planar_peer, "paper-2d", false);
 BENCHMARK_CAPTURE(BM_Docksim, pyramid3d, "pyramid-3d");
 BENCHMARK_CAPTURE(BM_Mujoco, pyramid3d_6dof_peer, "pyramid-3d", true);
+BENCHMARK_CAPTURE(BM_Interleaved, paper2d, "paper-2d", false)->UseManualTime()->Iterations(40);
+BENCHMARK_CAPTURE(BM_Interleaved, pyramid3d, "pyramid-3d", true)->UseManualTime()->Iterations(40);
 
 BENCHMARK_MAIN();
