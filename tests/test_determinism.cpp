@@ -56,17 +56,19 @@ TEST(Determinism, TwoSimulatorsGiveIdenticalBits) {
 }
 
 // Golden hashes are bit-exact for one build flavour: the default/release presets
-// (-O3 -march=native, GCC 12) on an x86-64 CPU with AVX-512, the machine docksim is developed
-// and tested on. Other flavours (asan, portable, other CPUs) round differently in the last
-// bits; for them only the test above applies, and this one says so and skips.
+// (-O3 -march=native, GCC 12) on the two CPUs docksim is developed and tested on, an Intel Xeon
+// with AVX-512 and an AMD EPYC Zen 3 (AVX2 + FMA, -march=native = znver3), which give the same
+// bits (checked 2026-12-17). Other flavours (asan, portable, other CPUs) may round differently
+// in the last bits; for them only the test above applies, and this one says so and skips.
 // History: 0x8fea30a759be6af1 / 0x2cfbe25b051a582c until the hydrodynamic wrench was computed in
 // vector form (coriolis_times, damping_times, restoring_from_down: the same equations, other
 // rounding); the free-water path (simulator.h) changed no bit.
 TEST(Determinism, GoldenTrajectoryHash) {
-#if defined(DOCKSIM_GOLDEN_FLAVOUR) && defined(__AVX512F__) && defined(__FMA__) && __GNUC__ == 12
+#if defined(DOCKSIM_GOLDEN_FLAVOUR) && (defined(__AVX512F__) || defined(__znver3__)) && defined(__FMA__) && \
+    __GNUC__ == 12
   EXPECT_EQ(run_hash(Mode::kSixDof), 0xc3286a333b9039d2ull) << std::hex << run_hash(Mode::kSixDof);
   EXPECT_EQ(run_hash(Mode::kPlanar), 0x0e83a25a39ecfcc5ull) << std::hex << run_hash(Mode::kPlanar);
 #else
-  GTEST_SKIP() << "golden hashes are recorded for the -march=native AVX-512 GCC 12 build only";
+  GTEST_SKIP() << "golden hashes are recorded for the -march=native GCC 12 builds on AVX-512 and on Zen 3 only";
 #endif
 }
