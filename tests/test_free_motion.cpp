@@ -90,3 +90,35 @@ TEST(FreeMotion, BitIdenticalToBulletWithRandomActions) {
     EXPECT_GT(n.free, 0) << name;
   }
 }
+
+// A strong current (2-20 m/s) carries the hull into the funnel, centimetres per substep: the
+// substeps near the station chosen free (Simulator::substep_clear, its clearance grown by the
+// substep's travel) still give bit for bit Bullet's trajectory, through the contacts.
+TEST(FreeMotion, BitIdenticalToBulletWhenAStrongCurrentCarriesTheHullIn) {
+  for (double speed : {2.0, 5.0, 10.0, 20.0}) {
+    std::shared_ptr<const ScenarioDef> with[2];
+    for (int f = 0; f < 2; ++f) {
+      ScenarioDef s = load_scenario(test::source_path("scenarios/paper-2d.yaml"));
+      s.sim.free_motion = f == 1;
+      s.current.type = CurrentType::kConstant;
+      s.current.velocity_W = Vec3(speed, 0.0, 0.0);  // along the docking axis, into the bore
+      with[f] = std::make_shared<const ScenarioDef>(std::move(s));
+    }
+    DockingEnv bullet(with[0]), fast(with[1]);
+    const Vec3 start(-5.0 - fast.model().vehicle.nose_B.x(), 0.0, 0.0);  // nose 2.4 m before the mouth
+    bullet.reset_to(start, 0.0);
+    fast.reset_to(start, 0.0);
+    const std::vector<double> idle(fast.action_space().size(), 0.0);
+    int mixed = 0, touching = 0;
+    for (int k = 0; k < 12; ++k) {
+      bullet.step(idle);
+      fast.step(idle);
+      ASSERT_TRUE(same_bits(fast.state().body, bullet.state().body)) << speed << " m/s, step " << k;
+      const int free_substeps = fast.state().free_substeps;
+      mixed += free_substeps > 0 && free_substeps < fast.model().substeps_per_control;
+      touching += fast.state().contact_time > 0.0;
+    }
+    EXPECT_GT(mixed, 0) << speed << " m/s: steps near the station ran some substeps free";
+    EXPECT_GT(touching, 0) << speed << " m/s: the current pressed the hull against the station";
+  }
+}
