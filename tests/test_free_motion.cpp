@@ -98,8 +98,7 @@ TEST(FreeMotion, BitIdenticalToBulletWhenAStrongCurrentCarriesTheHullIn) {
   for (double speed : {2.0, 5.0, 10.0, 20.0}) {
     std::shared_ptr<const ScenarioDef> with[2];
     for (int f = 0; f < 2; ++f) {
-      ScenarioDef s = load_scenario(test::source_path("scenarios/paper-2d.yaml"));
-      s.sim.free_motion = f == 1;
+      ScenarioDef s = *shipped("paper-2d", f == 1);
       s.current.type = CurrentType::kConstant;
       s.current.velocity_W = Vec3(speed, 0.0, 0.0);  // along the docking axis, into the bore
       with[f] = std::make_shared<const ScenarioDef>(std::move(s));
