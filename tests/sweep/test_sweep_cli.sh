@@ -188,6 +188,20 @@ check "both executors finish" "$([ $r1 = 0 ] && [ $r2 = 0 ]; echo $?)"
 for c in $cells; do check "$c trained exactly once by two executors" "$([ "$(trained "$out" "$c")" = 1 ]; echo $?)"; done
 check "both executors ran cells" "$([ "$(cut -d, -f7 "$out/sweep_events.csv" | grep '^local' | sort -u | wc -l)" = 2 ]; echo $?)"
 
+# ---- the binary deleted under a running sweep (a rebuild): its cells still run, with the binary the
+#      sweep started with (they used to exec "<path> (deleted)" and fail with status 127) ---------------
+out=$tmp/d
+sweep_file "$out" 200 d
+cp "$bin" "$tmp/docksim_copy"
+(exec 3< "$tmp/docksim_copy"; rm "$tmp/docksim_copy"; exec /proc/self/fd/3 sweep "$tmp/d.yaml" --jobs 2) > "$tmp/d.txt" 2>&1
+check "sweep from a deleted binary: exit status" $?
+for c in $cells; do check "$c evaluated by a deleted binary's sweep" "$([ -f "$out/$c/eval_full.json" ]; echo $?)"; done
+if command -v mpirun > /dev/null; then  # mpirun is handed a path: a deleted binary is refused, clearly
+  cp "$bin" "$tmp/docksim_copy2"
+  expect_status 1 "mpi from a deleted binary" "was replaced or deleted after this process started" \
+    bash -c "exec 3< '$tmp/docksim_copy2'; rm '$tmp/docksim_copy2'; exec /proc/self/fd/3 sweep '$tmp/d.yaml' --out '$tmp/dm' --executor mpi --jobs 2"
+fi
+
 # ---- Slurm: the job script; the messages for missing tools ------------------------------------------
 "$bin" sweep "$tmp/a.yaml" --out "$tmp/s" --executor slurm --dry-run --jobs 3 --partition short --time 01:00:00 \
   --mem 2G --sbatch=--account=rl > "$tmp/dry.txt" 2>&1

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
+#include <string_view>
 
 #include <fcntl.h>
 #include <sys/prctl.h>
@@ -26,8 +27,16 @@ std::string self_exe() {
   std::error_code ec;
   const auto p = fs::read_symlink("/proc/self/exe", ec);
   if (ec) throw std::runtime_error("cannot find the docksim binary (/proc/self/exe): " + ec.message());
-  return p.string();
+  const std::string s = p.string();
+  constexpr std::string_view kDeleted = " (deleted)";
+  if (s.size() > kDeleted.size() && s.compare(s.size() - kDeleted.size(), kDeleted.size(), kDeleted) == 0)
+    throw std::runtime_error(fmt::format(
+        "the docksim binary {} was replaced or deleted after this process started (rebuilt?): "
+        "start the command again", s.substr(0, s.size() - kDeleted.size())));
+  return s;
 }
+
+std::string own_binary() { return "/proc/self/exe"; }
 
 std::string find_program(const std::string& name) {
   const char* path = std::getenv("PATH");

@@ -12,8 +12,13 @@
 
 namespace docksim::cli {
 
-// The running docksim binary (/proc/self/exe).
+// The running docksim binary's path, for another program to start it (mpirun, sbatch); throws if the
+// file was deleted or replaced since this process started (a rebuild during a sweep).
 std::string self_exe();
+// The running docksim binary for this machine's own children: "/proc/self/exe", which execve opens
+// as the very file this process runs even after a rebuild replaced it, so every cell of a sweep runs
+// the binary the sweep started with.
+std::string own_binary();
 // Searches PATH; "" when not found.
 std::string find_program(const std::string& name);
 

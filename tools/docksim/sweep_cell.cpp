@@ -42,7 +42,7 @@ int run_child(const std::vector<std::string>& args, const std::string& log) {
     for (const auto& a : args) l << " " << a;
     l << "\n";
   }
-  const pid_t pid = spawn(self_exe(), args, {log, true});
+  const pid_t pid = spawn(own_binary(), args, {log, true});
   bool forwarded = false;
   while (true) {
     if (auto rc = poll_child(pid)) return *rc;

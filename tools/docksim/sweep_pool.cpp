@@ -98,7 +98,7 @@ int run_pool(const SweepContext& ctx, int jobs, SweepRanks& ranks, const std::st
   std::vector<Running> running;
   std::unique_ptr<SweepProgress> progress;
   if (rank0) progress = std::make_unique<SweepProgress>(ctx);
-  const std::string exe = self_exe();
+  const std::string exe = own_binary();
   int failed = 0;
   auto last_progress = Clock::now();
 
