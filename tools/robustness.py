@@ -5,7 +5,8 @@ on 100 starts (evaluation seed 2000) of the planar task as trained (paper-2d), i
 (cross-current-gm-2d), and with DeepLeng's added mass and damping (linear, forward-speed and
 quadratic) all 20 % lower or 20 % higher than the controllers were built for.
 
-  /usr/bin/python3 tools/robustness.py [--docksim build/tools/docksim]   # evaluates (a few minutes), writes the table
+  /usr/bin/python3 tools/robustness.py [--docksim build/tools/docksim]   # evaluates the cells not yet evaluated, writes the table
+  /usr/bin/python3 tools/robustness.py --force                         # evaluates every cell again (a few minutes)
   /usr/bin/python3 tools/robustness.py --table-only                    # the table from the committed eval JSON
 
 Writes results/robustness/<condition>/<controller>/eval_full.json (docksim eval) and
@@ -86,13 +87,24 @@ def controllers():
     for p in sorted(glob.glob(os.path.join(ROOT, "results", "agents", "current-dr", "*", "*", "seed_*", "policy_best.npz"))):
         algo, seed = p.split(os.sep)[-3], p.split(os.sep)[-2]
         ctrl.append((f"current-dr-{algo}-{seed}", f"{algo.upper()} trained with current DR ({seed}, policy_best)", p))
+    # TD3 trained in still water with docksim's shaping toward the docking axis, 2e5 steps
+    # (sweeps/agents-td3-shaped-2e5.yaml): each finished seed's policy_best.npz, for the issue's
+    # "the TD3 2D policy still docks in a 0.3 m/s cross-current".
+    pattern = os.path.join(ROOT, "results", "agents", "td3-shaped-2e5", "*", "td3", "*", "seed_*", "policy_best.npz")
+    for p in sorted(glob.glob(pattern), key=lambda q: int(q.split(os.sep)[-2].split("_")[1])):
+        if not os.path.exists(os.path.join(os.path.dirname(p), "eval_full_best.json")):
+            continue  # still training: its policy_best.npz is not final
+        seed = p.split(os.sep)[-2]
+        ctrl.append((f"td3-shaped-2e5-{seed}", f"TD3 shaped, 2e5 steps ({seed}, policy_best)", p))
     return ctrl
 
 
-def evaluate(docksim):
+def evaluate(docksim, force):
     for cond, _, scen in conditions():
         for name, _, what in controllers():
             out = os.path.join(OUT, cond, name)
+            if not force and os.path.exists(os.path.join(out, "eval_full.json")):
+                continue  # evaluated before; --force evaluates it again
             cmd = [docksim, "eval", what, "--scenario", scen, "--protocol", "full", "--episodes", str(EPISODES),
                    "--seed", str(SEED), "--out", out, "--force"]
             print(" ".join(os.path.relpath(c, ROOT) if c.startswith(ROOT) else c for c in cmd), flush=True)
@@ -143,11 +155,12 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--docksim", default=os.path.join(ROOT, "build", "tools", "docksim"))
     ap.add_argument("--table-only", action="store_true", help="only write the table from the committed eval JSON")
+    ap.add_argument("--force", action="store_true", help="evaluate every cell again, also those with an eval JSON")
     a = ap.parse_args()
     if not a.table_only:
         if not os.access(a.docksim, os.X_OK):
             sys.exit(f"--docksim: not an executable file: {a.docksim}")
-        evaluate(a.docksim)
+        evaluate(a.docksim, a.force)
     table()
 
 
