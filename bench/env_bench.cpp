@@ -75,6 +75,7 @@ void BM_DockingPhaseStep(benchmark::State& st, const char* name) {
   StepResult r = env.reset(0);
   c.reset();
   using Clock = std::chrono::steady_clock;
+  double free_substeps = 0.0;
   for (auto _ : st) {
     while (true) {
       if (r.terminated || r.truncated) {
@@ -88,11 +89,15 @@ void BM_DockingPhaseStep(benchmark::State& st, const char* name) {
       const double dt = std::chrono::duration<double>(Clock::now() - t0).count();
       if (near) {
         st.SetIterationTime(dt);
+        free_substeps += env.state().free_substeps;
         break;
       }
     }
   }
   st.counters["env_steps"] = benchmark::Counter(static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
+  // The substeps run without Bullet's world (clear of the station by the exact gap).
+  st.counters["free_substep_share"] =
+      free_substeps / (static_cast<double>(st.iterations()) * env.model().substeps_per_control);
 }
 
 }  // namespace

@@ -63,7 +63,11 @@ pid_t spawn(const std::string& exe, const std::vector<std::string>& args, const 
   envp.push_back(nullptr);
   std::string exe_copy = exe;
   std::vector<std::string> args_copy = args;
-  argv.push_back(exe_copy.data());
+  // argv[0] for ps and top: the binary's name even when it is started through /proc/self/exe.
+  std::error_code ec;
+  std::string argv0 = exe == own_binary() ? fs::read_symlink(exe, ec).string() : exe;
+  if (argv0.empty()) argv0 = exe;
+  argv.push_back(argv0.data());
   for (auto& a : args_copy) argv.push_back(a.data());
   argv.push_back(nullptr);
   int log_fd = -1;
