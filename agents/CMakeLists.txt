@@ -21,6 +21,7 @@ add_library(docksim_rl
   policy_file.cpp
   policy_scenario.cpp
   ppo.cpp
+  n_step.cpp
   replay_buffer.cpp
   rliable_metrics.cpp
   rollout_buffer.cpp

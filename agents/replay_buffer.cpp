@@ -1,6 +1,7 @@
 #include "docksim/agents/replay_buffer.h"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -8,8 +9,8 @@
 
 namespace docksim::agents {
 
-ReplayBuffer::ReplayBuffer(std::int64_t capacity, nn::Index obs_size, nn::Index action_size)
-    : capacity_(capacity), obs_(obs_size, 0), actions_(action_size, 0), next_obs_(obs_size, 0) {
+ReplayBuffer::ReplayBuffer(std::int64_t capacity, nn::Index obs_size, nn::Index action_size, bool discounts)
+    : capacity_(capacity), with_discounts_(discounts), obs_(obs_size, 0), actions_(action_size, 0), next_obs_(obs_size, 0) {
   if (capacity < 1) throw std::invalid_argument("replay buffer capacity must be >= 1");
 }
 
@@ -21,6 +22,7 @@ void ReplayBuffer::grow(std::int64_t n) {
   actions_.conservativeResize(Eigen::NoChange, cols);
   rewards_.conservativeResize(cols);
   dones_.conservativeResize(cols);
+  if (with_discounts_) discounts_.conservativeResize(cols);
 }
 
 std::int64_t ReplayBuffer::add(const StepBatch& s, double reward_scale) {
@@ -34,6 +36,20 @@ std::int64_t ReplayBuffer::add(const StepBatch& s, double reward_scale) {
 }
 
 void ReplayBuffer::add(std::span<const float> obs, std::span<const float> action, double reward,
+                       std::span<const float> next_obs, bool terminated) {
+  if (with_discounts_) throw std::logic_error("ReplayBuffer: a buffer with discounts takes transitions with their discount");
+  put(obs, action, reward, next_obs, terminated);
+}
+
+void ReplayBuffer::add(std::span<const float> obs, std::span<const float> action, double reward,
+                       std::span<const float> next_obs, bool terminated, double discount) {
+  if (!with_discounts_) throw std::logic_error("ReplayBuffer: this buffer stores no discounts");
+  if (pos_ >= obs_.cols()) grow(pos_ + 1);
+  discounts_(pos_) = static_cast<float>(discount);
+  put(obs, action, reward, next_obs, terminated);
+}
+
+void ReplayBuffer::put(std::span<const float> obs, std::span<const float> action, double reward,
                        std::span<const float> next_obs, bool terminated) {
   if (pos_ >= obs_.cols()) grow(pos_ + 1);
   obs_.col(pos_) = nn::ConstVecMap<float>(obs.data(), obs_.rows());
@@ -51,6 +67,7 @@ void ReplayBuffer::sample(nn::Index batch, nn::Rng& rng, ReplayBatch& out) const
   out.actions.resize(actions_.rows(), batch);
   out.rewards.resize(batch);
   out.dones.resize(batch);
+  if (with_discounts_) out.discounts.resize(batch);
   for (nn::Index j = 0; j < batch; ++j) {
     const auto k = std::min<nn::Index>(static_cast<nn::Index>(nn::uniform01(rng) * static_cast<double>(size_)), size_ - 1);
     out.obs.col(j) = obs_.col(k);
@@ -58,6 +75,7 @@ void ReplayBuffer::sample(nn::Index batch, nn::Rng& rng, ReplayBatch& out) const
     out.actions.col(j) = actions_.col(k);
     out.rewards(j) = rewards_(k);
     out.dones(j) = dones_(k);
+    if (with_discounts_) out.discounts(j) = discounts_(k);
   }
 }
 
@@ -67,6 +85,7 @@ void ReplayBuffer::save(Archive& ar, const std::string& prefix) const {
   ar.put_matrix(prefix + "actions", actions_.leftCols(size_));
   ar.put_matrix(prefix + "rewards", rewards_.leftCols(size_));
   ar.put_matrix(prefix + "dones", dones_.leftCols(size_));
+  if (with_discounts_) ar.put_matrix(prefix + "discounts", discounts_.leftCols(size_));
   ar.meta["replay"] = {{"size", size_}, {"pos", pos_}, {"capacity", capacity_}};
 }
 
@@ -82,6 +101,12 @@ void ReplayBuffer::load(const Archive& ar, const std::string& prefix) {
   actions_ = ar.get_matrix(prefix + "actions");
   rewards_ = ar.get_matrix(prefix + "rewards");
   dones_ = ar.get_matrix(prefix + "dones");
+  if (with_discounts_) {
+    if (!ar.has(prefix + "discounts"))
+      throw LoadError({ar.file(), 0, 0}, prefix + "discounts", "missing: the checkpoint was trained without n-step returns");
+    discounts_ = ar.get_matrix(prefix + "discounts");
+    if (discounts_.cols() != size_) throw LoadError({ar.file(), 0, 0}, prefix + "discounts", "does not match the recorded size");
+  }
   if (obs_.cols() != size_ || actions_.cols() != size_ || rewards_.cols() != size_)
     throw LoadError({ar.file(), 0, 0}, prefix + "obs", "replay arrays do not match the recorded size");
 }

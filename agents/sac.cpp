@@ -5,6 +5,7 @@
 //   1. ã = π(s) reparameterised with fresh ε; α = exp(log α) (the value before this update)
 //   2. temperature  L(log α) = -mean log α · (log π(ã|s) + H̄),   H̄ = -dim A         (auto entropy)
 //   3. target       a' ~ π(·|s'),  y = r + γ (1 - terminated) (min(Q1', Q2')(s', a') - α log π(a'|s'))
+//                   (n_step > 1: r the discounted sum of up to n rewards, γ^m, s' m steps on: n_step.h)
 //   4. critics      L = ½ mean (Q1(s, a) - y)² + ½ mean (Q2(s, a) - y)²
 //   5. actor        L = mean (α log π(ã|s) - min(Q1, Q2)(s, ã)), the same ε as in 1, updated critics
 //   6. targets      θ' ← τ θ + (1 - τ) θ'  every target_update_interval updates
@@ -42,6 +43,7 @@ ConfigFields sac_fields(SacConfig& c, const std::string& p) {
       {p + "ent_coef", &c.ent_coef, "initial alpha if learned (SB3: 1.0), else the fixed alpha", positive()},
       {p + "target_entropy_per_action", &c.target_entropy_per_action, "target entropy / dim A (SB3: -1)"},
       {p + "normalize_obs", &c.normalize_obs, "running mean/std observation normalisation"},
+      {p + "n_step", &c.n_step, "rewards summed into each TD target, then gamma^n bootstrap (1: one-step)", between(1, 1000)},
       {p + "reward_scale", &c.reward_scale, "rewards are multiplied by this in the TD target", positive()},
   };
 }
@@ -59,8 +61,9 @@ SacAgent::SacAgent(const SacConfig& c, nn::Index D, nn::Index A, std::uint64_t s
       actor_opt_({c.learning_rate}, {policy_.param_block()}),
       critic_opt_({c.learning_rate}, {q1_.param_block(), q2_.param_block()}),
       alpha_opt_({c.learning_rate}, {{log_alpha_.data(), log_alpha_grad_.data(), 1}}),
-      replay_(c.buffer_size, D, A), rng_(seed) {
+      replay_(c.buffer_size, D, A, c.n_step > 1), rng_(seed) {
   norm_ = ObsNormalizer(static_cast<std::size_t>(D), c.normalize_obs);
+  if (c.n_step > 1) nstep_.emplace(static_cast<int>(c.n_step), c.gamma, D, A);
   // ---- initialisation: torch.nn.Linear's default (kept by SB3), targets = copies ----------
   nn::init_pytorch_default(policy_.trunk(), rng_);
   nn::init_pytorch_default(q1_.net(), rng_);
@@ -81,8 +84,9 @@ void SacAgent::act(const nn::Matrix& obs, nn::Matrix& actions) {
 }
 
 void SacAgent::observe(const StepBatch& s) {
-  steps_ += replay_.add(s, c_.reward_scale);
-  if (steps_ >= c_.learning_starts && steps_ % c_.train_freq == 0)
+  steps_ += nstep_ ? nstep_->add(s, c_.reward_scale, replay_) : replay_.add(s, c_.reward_scale);
+  // (with n-step returns the first transitions wait in their windows: nothing to sample yet)
+  if (steps_ >= c_.learning_starts && steps_ % c_.train_freq == 0 && replay_.size() > 0)
     for (std::int64_t g = 0; g < c_.gradient_steps; ++g) update();
 }
 
@@ -116,7 +120,8 @@ void SacAgent::update() {
   y_.resize(B);
   for (nn::Index j = 0; j < B; ++j) {
     const double soft_q = std::min(q1_next(j), q2_next(j)) - alpha * next_logp_(j);
-    y_(j) = static_cast<float>(batch_.rewards(j) + c_.gamma * (1.0 - batch_.dones(j)) * soft_q);
+    const double discount = nstep_ ? static_cast<double>(batch_.discounts(j)) : c_.gamma;  // γ^m, or γ
+    y_(j) = static_cast<float>(batch_.rewards(j) + discount * (1.0 - batch_.dones(j)) * soft_q);
   }
 
   // ---- 4. critics (SB3: 0.5 × the sum of the two MSEs) ------------------------------------
@@ -153,6 +158,7 @@ std::vector<nn::TensorView<float>> SacAgent::checkpoint_tensors() {
 void SacAgent::save(Archive& ar) {
   ar.put_tensors(checkpoint_tensors());
   replay_.save(ar, "sac.replay.");
+  if (nstep_) nstep_->save(ar, "sac.nstep.");
   save_common(ar);
   ar.meta["sac"] = {{"rng", rng_state(rng_)}, {"steps", steps_}, {"updates", updates_},
                     {"actor_opt_t", actor_opt_.step_count()}, {"critic_opt_t", critic_opt_.step_count()},
@@ -162,6 +168,7 @@ void SacAgent::save(Archive& ar) {
 void SacAgent::load(const Archive& ar) {
   ar.get_tensors(checkpoint_tensors());
   replay_.load(ar, "sac.replay.");
+  if (nstep_) nstep_->load(ar, "sac.nstep.");
   load_common(ar);
   const auto& m = ar.meta.at("sac");
   set_rng_state(rng_, m.at("rng").get<std::string>(), ar.file());

@@ -3,6 +3,7 @@
 //   act:     a = clip(π(s) + N(0, σ_explore), -1, 1)        (uniform random for learning_starts steps)
 //   target:  ã = clip(π'(s') + clip(N(0, σ_target), -c, c), -1, 1)            target policy smoothing
 //            y = r + γ (1 - terminated) min(Q1'(s', ã), Q2'(s', ã))            clipped double Q
+//            (n_step > 1: r the discounted sum of up to n rewards, γ^m, s' m steps on: n_step.h)
 //   critics: L = mean (Q1(s, a) - y)² + mean (Q2(s, a) - y)²
 //   every policy_delay critic updates:                                          delayed updates
 //            actor  L = -mean Q1(s, π(s));   θ' ← τ θ + (1 - τ) θ' for π', Q1', Q2'
@@ -40,6 +41,7 @@ ConfigFields td3_fields(Td3Config& c, const std::string& p) {
       {p + "train_freq", &c.train_freq, "environment steps between updates (SB3)", between(1, 1e6)},
       {p + "gradient_steps", &c.gradient_steps, "gradient steps per update (SB3)", between(1, 1e6)},
       {p + "normalize_obs", &c.normalize_obs, "running mean/std observation normalisation"},
+      {p + "n_step", &c.n_step, "rewards summed into each TD target, then gamma^n bootstrap (1: one-step)", between(1, 1000)},
       {p + "reward_scale", &c.reward_scale, "rewards are multiplied by this in the TD target", positive()},
   };
 }
@@ -51,8 +53,9 @@ Td3Agent::Td3Agent(const Td3Config& c, nn::Index D, nn::Index A, std::uint64_t s
       q1_(D, A, to_sizes(c.hidden_sizes), hidden_activation(c.activation)), q2_(q1_), q1_target_(q1_), q2_target_(q1_),
       actor_opt_({c.learning_rate}, {actor_.param_block()}),
       critic_opt_({c.learning_rate}, {q1_.param_block(), q2_.param_block()}),
-      replay_(c.buffer_size, D, A), rng_(seed), last_actor_loss_(std::numeric_limits<double>::quiet_NaN()) {
+      replay_(c.buffer_size, D, A, c.n_step > 1), rng_(seed), last_actor_loss_(std::numeric_limits<double>::quiet_NaN()) {
   norm_ = ObsNormalizer(static_cast<std::size_t>(D), c.normalize_obs);
+  if (c.n_step > 1) nstep_.emplace(static_cast<int>(c.n_step), c.gamma, D, A);
   // ---- initialisation: torch.nn.Linear's default (kept by SB3), targets = copies ----------
   nn::init_pytorch_default(actor_, rng_);
   nn::init_pytorch_default(q1_.net(), rng_);
@@ -77,8 +80,9 @@ void Td3Agent::act(const nn::Matrix& obs, nn::Matrix& actions) {
 }
 
 void Td3Agent::observe(const StepBatch& s) {
-  steps_ += replay_.add(s, c_.reward_scale);
-  if (steps_ >= c_.learning_starts && steps_ % c_.train_freq == 0)
+  steps_ += nstep_ ? nstep_->add(s, c_.reward_scale, replay_) : replay_.add(s, c_.reward_scale);
+  // (with n-step returns the first transitions wait in their windows: nothing to sample yet)
+  if (steps_ >= c_.learning_starts && steps_ % c_.train_freq == 0 && replay_.size() > 0)
     for (std::int64_t g = 0; g < c_.gradient_steps; ++g) update();
 }
 
@@ -101,8 +105,10 @@ void Td3Agent::update() {
   both([&] { q1_target_.forward(next_n_, next_a_); }, [&] { q2_target_.forward(next_n_, next_a_); });
   const auto q1_next = q1_target_.q(), q2_next = q2_target_.q();
   y_.resize(B);
-  for (nn::Index j = 0; j < B; ++j)
-    y_(j) = batch_.rewards(j) + static_cast<float>(c_.gamma) * (1.0f - batch_.dones(j)) * std::min(q1_next(j), q2_next(j));
+  for (nn::Index j = 0; j < B; ++j) {
+    const float discount = nstep_ ? batch_.discounts(j) : static_cast<float>(c_.gamma);  // γ^m, or γ
+    y_(j) = batch_.rewards(j) + discount * (1.0f - batch_.dones(j)) * std::min(q1_next(j), q2_next(j));
+  }
 
   // ---- both critics regress onto y (one optimiser over both, as SB3) ---------------------
   double loss1 = 0, loss2 = 0;
@@ -135,6 +141,7 @@ std::vector<nn::TensorView<float>> Td3Agent::checkpoint_tensors() {
 void Td3Agent::save(Archive& ar) {
   ar.put_tensors(checkpoint_tensors());
   replay_.save(ar, "td3.replay.");
+  if (nstep_) nstep_->save(ar, "td3.nstep.");
   save_common(ar);
   ar.meta["td3"] = {{"rng", rng_state(rng_)}, {"steps", steps_}, {"updates", updates_},
                     {"actor_opt_t", actor_opt_.step_count()}, {"critic_opt_t", critic_opt_.step_count()},
@@ -144,6 +151,7 @@ void Td3Agent::save(Archive& ar) {
 void Td3Agent::load(const Archive& ar) {
   ar.get_tensors(checkpoint_tensors());
   replay_.load(ar, "td3.replay.");
+  if (nstep_) nstep_->load(ar, "td3.nstep.");
   load_common(ar);
   const auto& m = ar.meta.at("td3");
   set_rng_state(rng_, m.at("rng").get<std::string>(), ar.file());

@@ -51,11 +51,19 @@ nlohmann::json run_config_json(RunConfig c) {
   return j;
 }
 
+nlohmann::json with_later_keys(nlohmann::json recorded) {
+  static const std::vector<std::pair<const char*, int>> later = {{"td3.n_step", 1}, {"sac.n_step", 1}};
+  for (const auto& [key, value] : later)
+    if (recorded.is_object() && !recorded.contains(key)) recorded[key] = value;
+  return recorded;
+}
+
 namespace {
 
-RunConfig config_from(const nlohmann::json& j, const std::string& where) {
+RunConfig config_from(const nlohmann::json& recorded, const std::string& where) {
   RunConfig c;
-  if (!j.contains("algo")) throw LoadError({where, 0, 0}, "config.algo", "missing");
+  if (!recorded.contains("algo")) throw LoadError({where, 0, 0}, "config.algo", "missing");
+  const nlohmann::json j = with_later_keys(recorded);
   c.algo = j.at("algo").get<std::string>();
   config_from_json(run_fields(c), j, where);
   return c;

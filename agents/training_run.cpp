@@ -85,7 +85,7 @@ void TrainingRun::resume() {
   const Archive ar = rank_ == 0 ? main_ar
                                 : Archive::from_bytes(main_ar.get(fmt::format("mpi.rank.{}", rank_)).bytes,
                                                       fmt::format("{} (rank {})", ckpt_path_, rank_));
-  nlohmann::json recorded = ar.meta.at("config"), now = config_json_;
+  nlohmann::json recorded = with_later_keys(ar.meta.at("config")), now = config_json_;
   for (const char* free_key : {"train.steps", "train.threads"}) {  // neither changes the run's numbers
     recorded.erase(free_key);
     now.erase(free_key);

@@ -27,4 +27,5 @@ sac:
   ent_coef:                  1.0                  # initial alpha if learned (SB3: 1.0), else the fixed alpha
   target_entropy_per_action: -1.0                 # target entropy / dim A (SB3: -1)
   normalize_obs:             false                # no normalisation wrapper (the authors: Monitor only)
+  n_step:                    1                    # one-step TD targets (SB2 has no n-step returns)
   reward_scale:              1.0                  # rewards are multiplied by this in the TD target

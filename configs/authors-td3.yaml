@@ -27,4 +27,5 @@ td3:
   train_freq:                100                  # environment steps between updates (SB2 default)
   gradient_steps:            100                  # gradient steps per update (SB2 default)
   normalize_obs:             false                # no normalisation wrapper (the authors: Monitor only)
+  n_step:                    1                    # one-step TD targets (SB2 has no n-step returns)
   reward_scale:              1.0                  # rewards are multiplied by this in the TD target

@@ -26,4 +26,5 @@ sac:
   ent_coef:                  1.0                  # initial alpha if learned (SB3: 1.0), else the fixed alpha
   target_entropy_per_action: -1.0                 # target entropy / dim A (SB3: -1)
   normalize_obs:             true                 # running mean/std observation normalisation
+  n_step:                    1                    # rewards summed into each TD target, then gamma^n bootstrap (1: one-step)
   reward_scale:              1.0                  # rewards are multiplied by this in the TD target

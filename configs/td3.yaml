@@ -26,4 +26,5 @@ td3:
   train_freq:                1                    # environment steps between updates (SB3)
   gradient_steps:            1                    # gradient steps per update (SB3)
   normalize_obs:             true                 # running mean/std observation normalisation
+  n_step:                    1                    # rewards summed into each TD target, then gamma^n bootstrap (1: one-step)
   reward_scale:              1.0                  # rewards are multiplied by this in the TD target

@@ -20,6 +20,7 @@ add_executable(docksim_rl_tests
   test_policy_file.cpp
   test_rl_components.cpp
   test_rl_learning.cpp
+  test_rl_n_step.cpp
   test_rl_resume.cpp
   test_shipped_policy.cpp
 )

@@ -58,9 +58,10 @@ RunConfig tiny_config(const std::string& algo, std::int64_t steps, std::int64_t 
   return c;
 }
 
-void check_resume(const std::string& algo, std::int64_t n) {
+void check_resume(const std::string& algo, std::int64_t n, std::int64_t n_step = 1) {
   TempDir a("straight"), b("resumed");
   RunConfig c = tiny_config(algo, 2 * n, 3);
+  c.of<Td3Config>().n_step = c.of<SacConfig>().n_step = n_step;
   c.train.checkpoint_every = n;
   c.train.eval_every = n / 2;
   c.train.eval_episodes = 3;
@@ -110,6 +111,27 @@ TEST(RlResume, Td3ResumedTwiceWithoutEvaluationsInBetweenIsBitIdentical) {
   expect_same_runs(a.str(), b.str());
 }
 TEST(RlResume, SacResumeIsBitIdentical) { check_resume("sac", 700); }
+// With n-step returns the checkpoint (mid-episode) holds transitions still in their windows.
+TEST(RlResume, Td3WithFourStepReturnsResumesBitIdentically) { check_resume("td3", 700, 4); }
+TEST(RlResume, SacWithFourStepReturnsResumesBitIdentically) { check_resume("sac", 700, 4); }
+
+// A checkpoint written before td3.n_step and sac.n_step existed (its configuration lacks them)
+// resumes as the one-step run it was.
+TEST(RlResume, ACheckpointFromBeforeNStepReturnsResumesAsOneStep) {
+  TempDir a("straight"), b("old");
+  RunConfig c = tiny_config("td3", 800, 4);
+  c.train.checkpoint_every = 400;
+  train_toy(c, a.str());
+  RunConfig half = c;
+  half.train.steps = 400;
+  train_toy(half, b.str());
+  Archive old = Archive::load(b / "checkpoint.npz");
+  ASSERT_EQ(old.meta.at("config").erase("td3.n_step") + old.meta.at("config").erase("sac.n_step"), 2u);
+  old.save(b / "checkpoint.npz");
+  EXPECT_EQ(read_run_config(b.str()).of<Td3Config>().n_step, 1);
+  train_toy(c, b.str(), /*resume=*/true);
+  expect_same_runs(a.str(), b.str());
+}
 TEST(RlResume, PpoResumeMidRolloutIsBitIdentical) { check_resume("ppo", 700); }  // rollouts of 512
 
 TEST(RlResume, SameSeedSameRunOtherSeedOtherRun) {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,7 @@
 #include "docksim/agents/nn/adam.h"
 #include "docksim/agents/nn/critic.h"
 #include "docksim/agents/nn/tanh_gaussian_policy.h"
+#include "docksim/agents/n_step.h"
 #include "docksim/agents/replay_buffer.h"
 
 namespace docksim::agents {
@@ -33,6 +35,7 @@ struct SacConfig {
   double ent_coef = 1.0;               // initial α when learned (SB3 "auto" starts at 1.0), else fixed α
   double target_entropy_per_action = -1.0;  // target entropy = this × dim A (SB3 "auto": -dim A)
   bool normalize_obs = true;           // running mean/std (SB3 VecNormalize): docksim, as TD3
+  std::int64_t n_step = 1;             // rewards summed into each TD target (n_step.h); 1: one-step (SB3)
   double reward_scale = 1.0;           // rewards × this in the soft TD target (SB3: 1). It sets the
                                        // balance with the entropy bonus: keep rewards >> α·dim A
 };
@@ -64,6 +67,7 @@ class SacAgent final : public Agent {
   nn::Vector log_alpha_, log_alpha_grad_;  // [1]
   nn::Adam actor_opt_, critic_opt_, alpha_opt_;
   ReplayBuffer replay_;
+  std::optional<NStepWindows> nstep_;  // n_step > 1 only
   nn::Rng rng_;  // exploration, minibatches, reparameterisation noise
   std::int64_t steps_ = 0, updates_ = 0;
   ReplayBatch batch_;

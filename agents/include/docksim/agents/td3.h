@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -10,6 +11,7 @@
 #include "docksim/agents/config.h"
 #include "docksim/agents/nn/adam.h"
 #include "docksim/agents/nn/critic.h"
+#include "docksim/agents/n_step.h"
 #include "docksim/agents/replay_buffer.h"
 
 namespace docksim::agents {
@@ -33,6 +35,7 @@ struct Td3Config {
   std::int64_t gradient_steps = 1;     // updates each time (SB3)
   bool normalize_obs = true;           // running mean/std (SB3 VecNormalize): docksim, positions span
                                        // ±11 m while rates stay below 1
+  std::int64_t n_step = 1;             // rewards summed into each TD target (n_step.h); 1: one-step (SB3)
   double reward_scale = 1.0;           // rewards × this in the TD target (SB3: 1; Adam is scale-free)
 };
 ConfigFields td3_fields(Td3Config& c, const std::string& prefix = "td3.");
@@ -59,6 +62,7 @@ class Td3Agent final : public Agent {
   nn::QCritic q1_, q2_, q1_target_, q2_target_;
   nn::Adam actor_opt_, critic_opt_;
   ReplayBuffer replay_;
+  std::optional<NStepWindows> nstep_;  // n_step > 1 only
   nn::Rng rng_;  // exploration, minibatches, target noise
   std::int64_t steps_ = 0, updates_ = 0;
   double last_actor_loss_;

@@ -84,6 +84,9 @@ ConfigFields run_fields(RunConfig& c);
 // "key: problem (got X, expected Y)". train() calls it before it writes anything.
 void check_run_config(const RunConfig& c);
 nlohmann::json run_config_json(RunConfig c);
+// A recorded configuration (a checkpoint's) with every key added to docksim after it was written
+// (td3.n_step, sac.n_step) filled in with the value that reproduces the runs made before it.
+nlohmann::json with_later_keys(nlohmann::json recorded);
 // The configuration recorded in RUN_DIR/checkpoint.npz (LoadError if there is none).
 RunConfig read_run_config(const std::string& run_dir);
 
