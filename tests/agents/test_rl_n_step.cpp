@@ -132,15 +132,16 @@ TEST(RlNStep, WindowsContinueThroughACheckpoint) {
 
 // Seed 0 and n = 5. A probe of seeds 0-2 x n in {2, 3, 5} (2026-12-21): 17 of the 18 runs end at
 // 100 % (final returns 7.2-7.9 against 6.5-7.9 one-step); SAC n = 3 seed 0 ends at 35 %.
-TEST(RlNStep, Td3AndSacWithFiveStepReturnsLearnTheToyTask) {
-  for (const std::string algo : {"td3", "sac"}) {
-    TempDir dir(algo);
-    RunConfig c = small_config(algo, 3000);
-    c.of<Td3Config>().n_step = c.of<SacConfig>().n_step = 5;
-    const TrainResult r = train_toy(c, dir.str());
-    EXPECT_GE(r.last_eval.success_rate, 0.9) << algo << ": mean return " << r.last_eval.mean_return;
-  }
+void expect_learns_with_five_step_returns(const std::string& algo) {
+  TempDir dir(algo);
+  RunConfig c = small_config(algo, 3000);
+  c.of<Td3Config>().n_step = c.of<SacConfig>().n_step = 5;
+  const TrainResult r = train_toy(c, dir.str());
+  EXPECT_GE(r.last_eval.success_rate, 0.9) << algo << ": mean return " << r.last_eval.mean_return;
 }
+
+TEST(RlNStep, Td3WithFiveStepReturnsLearnsTheToyTask) { expect_learns_with_five_step_returns("td3"); }
+TEST(RlNStep, SacWithFiveStepReturnsLearnsTheToyTask) { expect_learns_with_five_step_returns("sac"); }
 
 }  // namespace
 }  // namespace docksim::agents
