@@ -95,7 +95,7 @@ void BM_DockingPhaseStep(benchmark::State& st, const char* name) {
     }
   }
   st.counters["env_steps"] = benchmark::Counter(static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
-  // The substeps run without Bullet's world (clear of the station by the exact gap).
+  // The share of substeps run without Bullet's world (clear of every static cell by the clearance plus travel).
   st.counters["free_substep_share"] =
       free_substeps / (static_cast<double>(st.iterations()) * env.model().substeps_per_control);
 }

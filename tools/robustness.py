@@ -91,14 +91,14 @@ def controllers():
     # (sweeps/agents-td3-shaped-2e5.yaml): each finished seed's policy_best.npz, for the issue's
     # "the TD3 2D policy still docks in a 0.3 m/s cross-current".
     # The same with 3-step TD targets (sweeps/ablation-td3-nstep.yaml), seed for seed.
-    for sweep, key, label in (("td3-shaped-2e5", "td3-shaped-2e5", "TD3 shaped, 2e5 steps"),
-                              ("td3-shaped-2e5-nstep3", "td3-shaped-2e5-nstep3", "TD3 shaped, 2e5 steps, 3-step targets")):
+    for sweep, label in (("td3-shaped-2e5", "TD3 shaped, 2e5 steps"),
+                         ("td3-shaped-2e5-nstep3", "TD3 shaped, 2e5 steps, 3-step targets")):
         pattern = os.path.join(ROOT, "results", "agents", sweep, "*", "td3", "*", "seed_*", "policy_best.npz")
         for p in sorted(glob.glob(pattern), key=lambda q: int(q.split(os.sep)[-2].split("_")[1])):
             if not os.path.exists(os.path.join(os.path.dirname(p), "eval_full_best.json")):
                 continue  # still training: its policy_best.npz is not final
             seed = p.split(os.sep)[-2]
-            ctrl.append((f"{key}-{seed}", f"{label} ({seed}, policy_best)", p))
+            ctrl.append((f"{sweep}-{seed}", f"{label} ({seed}, policy_best)", p))
     return ctrl
 
 

@@ -34,7 +34,6 @@ class ReplayBuffer {
   // A transition with its own bootstrap discount (a buffer made with discounts = true).
   void add(std::span<const float> obs, std::span<const float> action, double reward, std::span<const float> next_obs,
            bool terminated, double discount);
-  bool has_discounts() const { return with_discounts_; }
   // Every environment's transition of one step (s, a, reward_scale · r, final s', terminated);
   // returns how many were added.
   std::int64_t add(const StepBatch& s, double reward_scale);
