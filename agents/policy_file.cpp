@@ -10,6 +10,8 @@
 #include "docksim/agents/algorithms.h"
 #include "docksim/error.h"
 #include "docksim/agents/npz.h"
+#include "docksim/agents/policy_scenario.h"
+#include "docksim/scenario.h"
 #include "docksim/agents/sha256.h"
 
 namespace docksim::agents {
@@ -236,8 +238,36 @@ static PolicyFile read_policy(const std::string& path) {
   return p;
 }
 
+namespace {
+
+// Keys of a scenario that change neither the physics, the starts nor the success test.
+bool reward_or_label(const std::string& key) {
+  auto under = [&](const std::string& section) { return key == section || key.rfind(section + ".", 0) == 0; };
+  return key == "name" || key == "description" || under("outputs") || under("task.reward");
+}
+
+// Where the scenario the policy was trained on (found as find_policy_scenario does, with its
+// recorded content) differs from scenario_file; empty if it is not found, not in scenario_file's
+// directory (relative paths would not compare) or unreadable.
+std::vector<std::string> trained_scenario_differences(const PolicyFile& p, const std::string& policy_path,
+                                                      const std::string& scenario_file) {
+  namespace fs = std::filesystem;
+  try {
+    const std::string trained = find_policy_scenario(p, policy_path);
+    if (fs::absolute(trained).lexically_normal().parent_path() !=
+        fs::absolute(scenario_file).lexically_normal().parent_path())
+      return {};
+    return scenario_differences(trained, scenario_file);
+  } catch (const LoadError&) {
+    return {};
+  }
+}
+
+}  // namespace
+
 std::vector<std::string> check_policy_fits(const PolicyFile& p, const Box& obs, const Box& act,
-                                           const std::string& scenario_file, const std::string& policy_path) {
+                                           const std::string& scenario_file, const std::string& policy_path,
+                                           std::vector<std::string>* notes) {
   auto check = [&](const Box& want, const Box& got, const char* what) {
     if (got.size() != want.size())
       throw LoadError({policy_path, 0, 0}, std::string(what) + "_space",
@@ -256,9 +286,19 @@ std::vector<std::string> check_policy_fits(const PolicyFile& p, const Box& obs, 
     warnings.push_back(fmt::format("{}: the observation bounds differ from those of {}", policy_path, scenario_file));
   std::error_code ec;
   if (!p.scenario_sha256.empty() && std::filesystem::is_regular_file(scenario_file, ec) &&
-      sha256_file(scenario_file) != p.scenario_sha256)
-    warnings.push_back(fmt::format("{}: trained on a scenario file with other content ({}, sha256 {}) than {}",
-                                   policy_path, p.scenario_file, p.scenario_sha256.substr(0, 12), scenario_file));
+      sha256_file(scenario_file) != p.scenario_sha256) {
+    const std::vector<std::string> diff = trained_scenario_differences(p, policy_path, scenario_file);
+    if (!diff.empty() && std::all_of(diff.begin(), diff.end(), reward_or_label)) {
+      if (notes)
+        notes->push_back(fmt::format("{}: trained on {}, which differs from {} only in {}: the same task with "
+                                     "another reward (the returns here are not its training's)",
+                                     policy_path, p.scenario_file, scenario_file, fmt::join(diff, ", ")));
+    } else {
+      warnings.push_back(fmt::format("{}: trained on a scenario file with other content ({}, sha256 {}) than {}{}",
+                                     policy_path, p.scenario_file, p.scenario_sha256.substr(0, 12), scenario_file,
+                                     diff.empty() ? "" : fmt::format(" (they differ in {})", fmt::join(diff, ", "))));
+    }
+  }
   return warnings;
 }
 

@@ -49,6 +49,7 @@ add_library(docksim
   src/scenario/map_geometry.cpp
   src/scenario/scenario_map.cpp
   src/scenario/scenario_overrides.cpp
+  src/scenario/scenario_diff.cpp
   src/vehicle/sensor_yaml.cpp
   src/task/reward.cpp
   src/task/spawn.cpp

@@ -250,3 +250,28 @@ TEST(ScenarioErrors, CurrentUniformInitial) {
              "current.speed.initial: unknown initial value (got 'random', expected mean or uniform)");
   EXPECT_HAS(with("{mean: 0.2, initial: uniform}"), "current.speed.initial: uniform needs min < max (got min 0.2, max 0.2)");
 }
+
+// scenario_differences: the key paths where two files' YAML differs, nothing else.
+TEST(ScenarioDifferences, NamesTheKeysThatDifferAndIgnoresFormatting) {
+  const std::string plain = test::source_path("scenarios/paper-2d.yaml");
+  const std::string shaped = test::source_path("scenarios/paper-2d-shaped.yaml");
+  EXPECT_TRUE(scenario_differences(plain, plain).empty());
+  EXPECT_EQ(scenario_differences(plain, shaped),
+            (std::vector<std::string>{"name", "description", "task.reward.shaping", "outputs.dir"}));
+  // Comments, flow against block style and key order are not differences; a value, a list entry
+  // and a key present in one file only are.
+  const std::string a = test::write_temp("diff_a.yaml", "# one\nname: x\ntime: {control_step: 0.5, max_steps: 150}\n"
+                                                        "task: {band: [7, 8.6]}\n");
+  const std::string b = test::write_temp("diff_b.yaml", "name: x   # two\ntime:\n  max_steps: 150\n  control_step: 0.5\n"
+                                                        "task:\n  band: [7, 8.6]\n");
+  const std::string c = test::write_temp("diff_c.yaml", "name: x\ntime: {control_step: 0.25, max_steps: 150}\n"
+                                                        "task: {band: [7, 9]}\nseed: 3\n");
+  EXPECT_TRUE(scenario_differences(a, b).empty());
+  EXPECT_EQ(scenario_differences(a, c), (std::vector<std::string>{"time.control_step", "task.band", "seed"}));
+  try {
+    scenario_differences(a, test::write_temp("diff_bad.yaml", "name: [x\n"));
+    ADD_FAILURE() << "a file that does not parse was compared";
+  } catch (const LoadError& e) {
+    EXPECT_HAS(std::string(e.what()), "diff_bad.yaml");
+  }
+}

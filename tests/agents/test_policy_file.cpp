@@ -211,5 +211,31 @@ TEST(PolicyFile, BadFilesSayWhatIsWrong) {
   }
 }
 
+// A policy met with a scenario other than the one it was trained on: the same task with another
+// reward (paper-2d-shaped.yaml against paper-2d.yaml) is a note naming the keys; another task (a
+// current) is a warning naming them.
+TEST(PolicyFile, AnotherScenarioFileIsANoteWhenOnlyTheRewardDiffers) {
+  const std::string policy = kSource + "/assets/policies/paper-2d-td3.npz";
+  const PolicyFile p = load_policy(policy);
+  ASSERT_EQ(p.scenario_file, "scenarios/paper-2d-shaped.yaml");
+  auto fits = [&](const std::string& scenario, std::vector<std::string>& notes) {
+    DockingEnv env(std::make_shared<const ScenarioDef>(load_scenario(scenario)));
+    return check_policy_fits(p, env.observation_space(), env.action_space(), scenario, policy, &notes);
+  };
+  std::vector<std::string> notes;
+  EXPECT_TRUE(fits(kSource + "/scenarios/paper-2d-shaped.yaml", notes).empty());
+  EXPECT_TRUE(notes.empty());
+  EXPECT_TRUE(fits(kSource + "/scenarios/paper-2d.yaml", notes).empty());
+  ASSERT_EQ(notes.size(), 1u);
+  EXPECT_NE(notes[0].find("only in name, description, task.reward.shaping, outputs.dir: the same task with another reward"),
+            std::string::npos) << notes[0];
+  notes.clear();
+  const auto warnings = fits(kSource + "/scenarios/cross-current-2d.yaml", notes);
+  EXPECT_TRUE(notes.empty());
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("trained on a scenario file with other content"), std::string::npos) << warnings[0];
+  EXPECT_NE(warnings[0].find("current.type"), std::string::npos) << warnings[0];
+}
+
 }  // namespace
 }  // namespace docksim::agents

@@ -72,12 +72,14 @@ TEST(TrueDocks, TheOldTd3PolicyNoLongerDocksBesideTheTube) {
   EXPECT_GT(c.outside_contacts, 10) << "it rubs the outside of the station";
 }
 
-TEST(TrueDocks, TheShippedPolicyDocksInTheBore) {
-  TempDir dir("shipped");
-  const RunCheck c = run_and_check(kSource + "/scenarios/paper-2d.yaml --controller " + kSource +
-                                       "/assets/policies/paper-2d-ppo.npz --episodes 20 --seed 2000",
-                                   dir, false);
-  EXPECT_GE(c.docked, 19);
+TEST(TrueDocks, TheShippedPoliciesDockInTheBore) {
+  for (const std::string policy : {"paper-2d-ppo.npz", "paper-2d-td3.npz"}) {  // td3: the README's main job
+    TempDir dir("shipped");
+    const RunCheck c = run_and_check(kSource + "/scenarios/paper-2d.yaml --controller " + kSource +
+                                         "/assets/policies/" + policy + " --episodes 20 --seed 2000",
+                                     dir, false);
+    EXPECT_GE(c.docked, 19) << policy;
+  }
 }
 
 TEST(TrueDocks, TheBaselineDocksInTheBoreIn6Dof) {

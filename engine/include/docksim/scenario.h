@@ -70,6 +70,14 @@ struct ScenarioOverride {
 };
 ScenarioDef load_scenario(const std::string& path, const std::vector<ScenarioOverride>& overrides);
 
+// Where two scenario files differ: the dotted key paths ("name", "task.reward.shaping") at which
+// their YAML differs, maps compared key by key (a key in one file only is a difference), anything
+// else by its text; comments, formatting and key order are not differences. Relative file paths
+// are compared as written: meaningful for two files in one directory. The vehicle, mesh and map
+// files the scenarios name are not opened. Empty: the same YAML. Throws LoadError if a file cannot
+// be read or parsed.
+std::vector<std::string> scenario_differences(const std::string& a, const std::string& b);
+
 // True if the YAML file at path looks like a scenario (has a `vehicle` key) rather than a
 // vehicle file. Throws LoadError if it cannot be read.
 bool is_scenario_file(const std::string& path);

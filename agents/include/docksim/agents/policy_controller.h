@@ -24,7 +24,7 @@ class PolicyController final : public Controller {
 };
 
 // Loads a policy file and checks it fits env's spaces (LoadError otherwise); prints the
-// warnings of check_policy_fits to stderr.
+// warnings of check_policy_fits to stderr ("warning: ..."), then its notes ("note: ...").
 std::unique_ptr<PolicyController> load_policy_controller(const std::string& path, const DockingEnv& env);
 
 }  // namespace docksim::agents

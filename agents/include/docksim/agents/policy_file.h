@@ -58,9 +58,13 @@ PolicyFile load_policy(const std::string& path);
 
 // Checks that a policy fits an environment: observation and action sizes and names (LoadError
 // naming the first difference). Returns warnings (different bounds, different scenario file
-// content) for the caller to print.
+// content, with the keys where the two files differ when the trained-on file is found beside
+// scenario_file) for the caller to print. A scenario file that differs from the trained-on one
+// only in name, description, outputs and task.reward (the same task with another reward, e.g.
+// paper-2d-shaped.yaml against paper-2d.yaml) is not a warning: a note appended to *notes.
 std::vector<std::string> check_policy_fits(const PolicyFile& p, const Box& obs, const Box& act,
-                                           const std::string& scenario_file, const std::string& policy_path);
+                                           const std::string& scenario_file, const std::string& policy_path,
+                                           std::vector<std::string>* notes = nullptr);
 
 // Runs a policy (float32, deterministic).
 class PolicyNet {
