@@ -29,7 +29,8 @@ nlohmann::json episode_json(const EpisodeRecord& r) {
                       {"contacts", r.contact.onsets},
                       {"contact_time_s", r.contact.time_s},
                       {"max_impulse_Ns", r.contact.max_impulse},
-                      {"first_contact_speed_mps", num(r.contact.first_speed)}};
+                      {"first_contact_speed_mps", num(r.contact.first_speed)},
+                      {"coefficients", {{"added_mass", r.coefficients.added_mass}, {"damping", r.coefficients.damping}}}};
   for (int z = 0; z < kContactZones; ++z)
     j[std::string("contacts_") + to_string(static_cast<ContactZone>(z))] = r.contact.by_zone[static_cast<std::size_t>(z)];
   return j;

@@ -13,6 +13,7 @@ EpisodeRecord run_episode(DockingEnv& env, Controller& controller, std::optional
   if (observer) observer(env, r, {});
   EpisodeRecord rec;
   rec.start_nose = env.nose_rel_S();
+  rec.coefficients = env.state().coefficients;
   while (true) {
     const std::vector<double> a = controller.act(r.obs);
     r = env.step(a);

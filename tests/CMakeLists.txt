@@ -30,6 +30,7 @@ add_executable(docksim_tests
   test_output_dir.cpp
   test_rate_window.cpp
   test_thrust_energy.cpp
+  test_coefficients.cpp
 )
 target_compile_definitions(docksim_tests PRIVATE
   DOCKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DOCKSIM_CLI="$<TARGET_FILE:docksim_cli>")

@@ -32,6 +32,17 @@ inline constexpr long kMaxSubstepsPerControl = 100000;
 inline constexpr double kLongEpisodeSubsteps = 1e7;  // the scenario reader warns above this per episode
 std::string time_step_problem(double control_step, double physics_step);
 
+// The vehicle's dynamics as the simulator integrates them: Fossen's model and what Bullet
+// believes the body weighs (Model::bullet_mass/inertia). compile_model derives the vehicle file's;
+// an episode with scaled coefficients its own (Simulator::reset).
+struct BodyDynamics {
+  HydroModel hydro;
+  double bullet_mass = 0.0;
+  Vec3 bullet_inertia = Vec3::Zero();
+};
+// Throws std::invalid_argument unless both scales are finite and > 0.
+BodyDynamics body_dynamics(const VehicleDef& vehicle, const SimDef& sim, const CoefficientScale& scale = {});
+
 struct Model {
   VehicleDef vehicle;
   CurrentDef current;

@@ -28,6 +28,7 @@ enum class SeedStream : std::uint64_t {
   kCurrent = 1,       // the current process's random walk (currents/current.cpp)
   kSpawns = 2,        // a DockingEnv's start draws (task/env.cpp; docksim simulate --random-start)
   kRangeNoise = 3,    // the sensors' range noise (task/env_sensors.cpp)
+  kCoefficients = 4,  // the episode's scale factors on the vehicle's coefficients (task/env.cpp)
   kToyEnv = 7,        // PointReachEnv's start draws (agents/toy_env.cpp)
   // of a training run's train.seed (agents/trainer.cpp)
   kAgent = 1,         // the networks' initialisation, exploration and minibatches (then per MPI rank: index rank)

@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "docksim/current.h"
@@ -26,6 +27,16 @@ struct OutputsDef {
 class MapCache;
 std::shared_ptr<MapCache> make_map_cache();
 
+// A scenario's `coefficients:` (scenarios/README.md "Coefficients"): scale factors on the vehicle
+// file's added mass and damping, each drawn uniformly from [min, max] per episode (domain
+// randomisation; min == max: fixed). The Model keeps the vehicle file's coefficients, so the
+// controllers built on it (baseline, observer) do not know the episode's.
+struct CoefficientsDef {
+  std::pair<double, double> added_mass{1.0, 1.0};
+  std::pair<double, double> damping{1.0, 1.0};
+  bool scaled() const { return added_mass != std::pair{1.0, 1.0} || damping != std::pair{1.0, 1.0}; }
+};
+
 struct ScenarioDef {
   std::string file;                 // absolute path of the scenario file
   std::string name;
@@ -35,6 +46,7 @@ struct ScenarioDef {
   CurrentDef current;
   std::string vehicle_file;         // resolved path
   VehicleDef vehicle;
+  CoefficientsDef coefficients;     // per-episode scale factors on its added mass and damping
   StationDef station;
   std::optional<TriangleMesh> station_mesh_W;  // the station mesh, loaded and in the world frame
   TaskDef task;

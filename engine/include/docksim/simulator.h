@@ -52,8 +52,10 @@ class Simulator {
   // A new episode: the state at pose eta0 with body velocity nu0, rotors at rest, the current at
   // its initial value and its RNG seeded with seed (in planar mode roll, pitch, w, p, q are
   // zeroed); the physics world forgets its contacts of the last episode (Bullet's cached contact
-  // points), so an episode does not depend on what ran before it.
-  State reset(const Vec6& eta0, const Vec6& nu0, std::uint64_t seed);
+  // points), so an episode does not depend on what ran before it. coefficients scales the
+  // vehicle's added mass and damping for this episode (and until the next reset; the Model keeps
+  // the vehicle file's; s.coefficients records them); std::invalid_argument unless finite and > 0.
+  State reset(const Vec6& eta0, const Vec6& nu0, std::uint64_t seed, const CoefficientScale& coefficients = {});
 
   // Advances s by one control step with the normalised commands (one per thruster, clipped
   // to [-1, 1]; non-finite commands throw std::invalid_argument). A step whose state turns
@@ -63,6 +65,8 @@ class Simulator {
   void step(State& s, std::span<const double> commands);
 
   const Model& model() const { return *model_; }
+  // The dynamics the current episode integrates (the Model's unless its coefficients are scaled).
+  const BodyDynamics& dynamics() const { return dyn_; }
 
  private:
   static constexpr double kClearance = 0.05;  // [m] free water: the hull this far from every static body
@@ -77,8 +81,13 @@ class Simulator {
   Eigen::AlignedBox3d hull_box(const BodyState& b) const;   // the hull capsule's bounds [m]
   Eigen::AlignedBox3d reach_box(const BodyState& b) const;  // where it might get this step
 
+  void use_coefficients(const CoefficientScale& scale);  // dyn_, Bullet's body mass, max_accel_
+  double max_accel(const HydroModel& hydro) const;
+
   std::shared_ptr<const Model> model_;
   std::unique_ptr<PhysicsWorld> world_;
+  BodyDynamics dyn_;          // the Model's, or the episode's scaled coefficients'
+  CoefficientScale scale_;    // what dyn_ was made with
   double max_accel_ = 0.0;  // [m/s^2] reach_box's bound
   double lever_ = 0.0;      // [m] bound on any hull point's distance from the body origin
   State saved_;             // the state at the step's start: to redo a free step with Bullet, and what a diverged step leaves

@@ -14,6 +14,7 @@
 
 #include "docksim/current.h"
 #include "docksim/types.h"
+#include "docksim/vehicle.h"
 
 namespace docksim {
 
@@ -69,6 +70,7 @@ struct State {
                                    // the start, sum over substeps of [F; M]_B . [v_r; w]_B * h, with the
                                    // substep's held wrench and mid-substep velocities [J] (negative
                                    // while thrust opposes the motion through the water)
+  CoefficientScale coefficients;   // the episode's scale factors on added mass and damping (Simulator::reset)
   SimStatus status = SimStatus::kOk;
   std::string warning;             // why status is not kOk
 };

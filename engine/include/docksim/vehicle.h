@@ -38,6 +38,15 @@ struct DampingDef {
   Mat6 quadratic = Mat6::Zero();       // D_q [N s^2/m^2, N s^2, N m s^2]
 };
 
+// Scale factors on a vehicle's hydrodynamic coefficients (a scenario's `coefficients:`, drawn per
+// episode for domain randomisation): the added mass M_A times added_mass; the linear,
+// forward-speed and quadratic damping D_l, D_u, D_q times damping. 1, 1: the vehicle file's.
+struct CoefficientScale {
+  double added_mass = 1.0;
+  double damping = 1.0;
+  bool nominal() const { return added_mass == 1.0 && damping == 1.0; }
+};
+
 struct VehicleDef {
   std::string name;
   std::string source_file;                 // file it was loaded from (for messages)

@@ -25,6 +25,31 @@ std::string time_step_problem(double control_step, double physics_step) {
   return "";
 }
 
+BodyDynamics body_dynamics(const VehicleDef& vehicle, const SimDef& sim, const CoefficientScale& scale) {
+  for (const double f : {scale.added_mass, scale.damping})
+    if (!(f > 0.0) || !std::isfinite(f))
+      throw std::invalid_argument(fmt::format("coefficient scale factors must be finite and > 0 (got added_mass {:g}, "
+                                              "damping {:g})", scale.added_mass, scale.damping));
+  BodyDynamics d;
+  if (scale.nominal()) {
+    d.hydro = make_hydro_model(vehicle, sim.water_density, sim.gravity);
+  } else {
+    VehicleDef v = vehicle;
+    v.added_mass *= scale.added_mass;
+    v.damping.linear *= scale.damping;
+    v.damping.forward_speed *= scale.damping;
+    v.damping.quadratic *= scale.damping;
+    d.hydro = make_hydro_model(v, sim.water_density, sim.gravity);
+  }
+  // What Bullet believes the body weighs (seen by contacts only): surge mass including the
+  // surge added mass, and the rotational inertia about the origin with its added inertia.
+  const Mat6& M_RB = d.hydro.M_RB;
+  const Mat6& M_A = d.hydro.M_A;
+  d.bullet_mass = M_RB(0, 0) + M_A(0, 0);
+  d.bullet_inertia = Vec3(M_RB(3, 3) + M_A(3, 3), M_RB(4, 4) + M_A(4, 4), M_RB(5, 5) + M_A(5, 5));
+  return d;
+}
+
 std::shared_ptr<const Model> compile_model(VehicleDef vehicle, CurrentDef current, SimDef sim, StationDef station,
                                            std::vector<TriangleMesh> static_meshes) {
   auto bad = [](const std::string& what) { throw std::invalid_argument(what); };
@@ -40,15 +65,12 @@ std::shared_ptr<const Model> compile_model(VehicleDef vehicle, CurrentDef curren
   m->sim = sim;
   m->station = std::move(station);
   m->static_meshes = std::move(static_meshes);
-  m->hydro = make_hydro_model(m->vehicle, sim.water_density, sim.gravity);
+  BodyDynamics d = body_dynamics(m->vehicle, sim);
+  m->hydro = std::move(d.hydro);
+  m->bullet_mass = d.bullet_mass;
+  m->bullet_inertia = d.bullet_inertia;
   m->allocation = thrust_allocation(m->vehicle);
   m->substeps_per_control = static_cast<int>(n);
-  // What Bullet believes the body weighs (seen by contacts only): surge mass including the
-  // surge added mass, and the rotational inertia about the origin with its added inertia.
-  const Mat6& M_RB = m->hydro.M_RB;
-  const Mat6& M_A = m->hydro.M_A;
-  m->bullet_mass = M_RB(0, 0) + M_A(0, 0);
-  m->bullet_inertia = Vec3(M_RB(3, 3) + M_A(3, 3), M_RB(4, 4) + M_A(4, 4), M_RB(5, 5) + M_A(5, 5));
   return m;
 }
 

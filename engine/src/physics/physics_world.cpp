@@ -155,6 +155,11 @@ struct PhysicsWorld::Impl {
 PhysicsWorld::PhysicsWorld(const Model& model) : impl_(std::make_unique<Impl>(model)) {}
 PhysicsWorld::~PhysicsWorld() = default;
 
+void PhysicsWorld::set_body_mass(double mass, const Vec3& inertia) {
+  impl_->body->setMassProps(mass, to_bt(inertia));  // (keeps the planar linear factor: m_invMass = factor / mass)
+  impl_->body->updateInertiaTensor();
+}
+
 void PhysicsWorld::load(const BodyState& s) {
   btRigidBody& b = *impl_->body;
   btTransform X;

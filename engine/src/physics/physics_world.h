@@ -50,6 +50,9 @@ class PhysicsWorld {
   PhysicsWorld(const PhysicsWorld&) = delete;
   PhysicsWorld& operator=(const PhysicsWorld&) = delete;
 
+  // The body's mass and rotational inertia about its origin (body axes), as Bullet believes them
+  // (Model::bullet_mass/inertia; an episode with scaled coefficients has its own).
+  void set_body_mass(double mass, const Vec3& inertia);
   // Writes pose and (mid-substep) velocities into the Bullet body.
   void load(const BodyState& body);
   // Reads pose and velocities back (accelerations are not touched).

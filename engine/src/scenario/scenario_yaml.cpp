@@ -61,6 +61,25 @@ std::pair<double, double> read_range(const YamlNode& n, double lo_bound, double 
   return {v[0], v[1]};
 }
 
+// A scale factor: a number (fixed) or [min, max] (uniform per episode), within (0, 10].
+std::pair<double, double> read_scale(const YamlNode& n) {
+  if (!n.is_sequence()) {
+    const double f = n.as_double(0, 10, /*lo_open=*/true);
+    return {f, f};
+  }
+  const auto r = read_range(n, 0, 10, /*allow_equal=*/true);
+  if (!(r.first > 0)) n.fail(fmt::format("out of range (got [{:g}, {:g}], expected factors > 0)", r.first, r.second));
+  return r;
+}
+
+CoefficientsDef read_coefficients(const YamlNode& n) {
+  n.check_keys({"added_mass", "damping"});
+  CoefficientsDef c;
+  if (auto a = n.find("added_mass")) c.added_mass = read_scale(*a);
+  if (auto d = n.find("damping")) c.damping = read_scale(*d);
+  return c;
+}
+
 GaussMarkovDef read_gauss_markov(const YamlNode& n) {
   n.check_keys({"mean", "min", "max", "mu", "noise", "initial"});
   GaussMarkovDef g;
@@ -365,8 +384,8 @@ bool is_scenario_file(const std::string& path) { return YamlNode::load_file(path
 ScenarioDef load_scenario(const std::string& path) { return read_scenario(YamlNode::load_file(path), path); }
 
 ScenarioDef read_scenario(const YamlNode& root, const std::string& path) {
-  root.check_keys({"name", "description", "mode", "seed", "time", "water", "current", "vehicle", "station", "task",
-                   "outputs", "map", "sensors"});
+  root.check_keys({"name", "description", "mode", "seed", "time", "water", "current", "vehicle", "coefficients",
+                   "station", "task", "outputs", "map", "sensors"});
   const fs::path file = fs::absolute(path).lexically_normal();
   const fs::path dir = file.parent_path();
   ScenarioDef s;
@@ -413,6 +432,7 @@ ScenarioDef read_scenario(const YamlNode& root, const std::string& path) {
   if (!fs::exists(s.vehicle_file, ec))
     vnode.fail(fmt::format("vehicle file not found (got '{}', resolved to {})", vnode.as_string(), s.vehicle_file));
   s.vehicle = load_vehicle(s.vehicle_file, &s.warnings);
+  if (auto c = root.find("coefficients")) s.coefficients = read_coefficients(*c);
 
   if (auto st = root.find("station")) s.station = read_station(*st, dir);
   const int max_steps = s.task.max_steps;

@@ -7,10 +7,10 @@
 
 namespace docksim {
 
-WorldAcceleration world_acceleration(const Model& m, const Quat& q_WB, const Vec3& v_W, const Vec3& w_W,
-                                     const Vec3& current_W, const Vec6& tau_thrust_B) {
+WorldAcceleration world_acceleration(const HydroModel& hydro, Mode mode, const Quat& q_WB, const Vec3& v_W,
+                                     const Vec3& w_W, const Vec3& current_W, const Vec6& tau_thrust_B) {
   const Mat3 R = q_WB.toRotationMatrix();
-  const bool planar = m.sim.mode == Mode::kPlanar;
+  const bool planar = mode == Mode::kPlanar;
   HydroInputs in;
   in.nu << R.transpose() * v_W, R.transpose() * w_W;
   const Vec3 omega_B = in.nu.tail<3>();
@@ -23,8 +23,8 @@ WorldAcceleration world_acceleration(const Model& m, const Quat& q_WB, const Vec
   } else {
     in.down_B = R.row(2).transpose();  // world down in the body frame
   }
-  const Vec6 tau = tau_thrust_B + hydro_wrench(m.hydro, in);
-  const Vec6 nu_dot = planar ? body_acceleration_planar(m.hydro, tau) : body_acceleration_6dof(m.hydro, tau);
+  const Vec6 tau = tau_thrust_B + hydro_wrench(hydro, in);
+  const Vec6 nu_dot = planar ? body_acceleration_planar(hydro, tau) : body_acceleration_6dof(hydro, tau);
   WorldAcceleration acc;
   acc.a_W = R * (nu_dot.head<3>() + omega_B.cross(Vec3(in.nu.head<3>())));
   acc.alpha_W = R * nu_dot.tail<3>();

@@ -17,7 +17,7 @@ struct WorldAcceleration {
 //   a_W = R (nu_dot_1 + omega x v),   alpha_W = R nu_dot_2
 // The time derivative of a Gauss-Markov current itself is not included in nu_c_dot (the
 // process is not differentiable); only the rotation of the body through the current is.
-WorldAcceleration world_acceleration(const Model& m, const Quat& q_WB, const Vec3& v_W, const Vec3& w_W,
+WorldAcceleration world_acceleration(const HydroModel& hydro, Mode mode, const Quat& q_WB, const Vec3& v_W, const Vec3& w_W,
                                      const Vec3& current_W, const Vec6& tau_thrust_B);
 
 }  // namespace docksim

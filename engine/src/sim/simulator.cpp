@@ -18,7 +18,7 @@ namespace {
 // The stages of one substep, run from Bullet's pre-tick callback (simulator.h).
 class SubstepStages final : public SubstepHandler {
  public:
-  SubstepStages(const Model& m, State& s) : m_(m), s_(s) {}
+  SubstepStages(const Model& m, const BodyDynamics& d, State& s) : m_(m), d_(d), s_(s) {}
 
   BodyForces forces(const BodyKinematics& k) override {
     const double h = m_.sim.physics_step;
@@ -31,19 +31,20 @@ class SubstepStages final : public SubstepHandler {
     const Vec6 tau_after = thruster_stage(m_.vehicle.thrusters, m_.allocation, s_.commands, s_.rpm, s_.thrust, 0.0);
     const Vec6 tau_thrust = 0.5 * (tau_before + tau_after);
     // Current at t, hydrodynamics, acceleration.
-    const WorldAcceleration acc = world_acceleration(m_, k.q_WB, v_W, w_W, s_.current_W, tau_thrust);
+    const WorldAcceleration acc = world_acceleration(d_.hydro, m_.sim.mode, k.q_WB, v_W, w_W, s_.current_W, tau_thrust);
     s_.body.a_W = acc.a_W;
     s_.body.alpha_W = acc.alpha_W;
     // The force and torque that make Bullet's update produce exactly these accelerations.
     const Mat3 R = k.q_WB.toRotationMatrix();
     BodyForces f;
-    f.force_W = m_.bullet_mass * acc.a_W;
-    f.torque_W = R * (m_.bullet_inertia.asDiagonal() * (R.transpose() * acc.alpha_W));
+    f.force_W = d_.bullet_mass * acc.a_W;
+    f.torque_W = R * (d_.bullet_inertia.asDiagonal() * (R.transpose() * acc.alpha_W));
     return f;
   }
 
  private:
   const Model& m_;
+  const BodyDynamics& d_;
   State& s_;
 };
 
@@ -58,10 +59,11 @@ Vec3 hull_axis_point(const Model& m, const BodyState& b, const Vec3& p_W) {
 // One substep's contacts. The contact impulse is what the station did to the hull's momentum:
 // Bullet's update is v' = v + h a + J / m_b, so J = m_b (v' - v - h a) (normal and friction,
 // net over all contact points; opposing points squeezing a wedged hull cancel out).
-void record_contacts(const Model& m, State& s, const ContactSummary& c, double t, double h, const Vec3& v_before) {
+void record_contacts(const Model& m, double bullet_mass, State& s, const ContactSummary& c, double t, double h,
+                     const Vec3& v_before) {
   Vec3 dv = s.body.v_half_W - v_before - h * s.body.a_W;
   if (m.sim.mode == Mode::kPlanar) dv.z() = 0.0;  // Bullet's linear factor locks z
-  const double J = c.touching ? m.bullet_mass * dv.norm() : 0.0;
+  const double J = c.touching ? bullet_mass * dv.norm() : 0.0;
   if (c.touching && !s.touching)
     s.contact_events.push_back({t, c.point_W, c.normal_W, J, v_before.norm(), c.static_index,
                                 hull_axis_point(m, s.body, c.point_W)});
@@ -81,20 +83,42 @@ bool body_is_sane(const BodyState& b) {
 
 Simulator::Simulator(std::shared_ptr<const Model> model)
     : model_(std::move(model)), world_(std::make_unique<PhysicsWorld>(*model_)) {
-  // A bound on the acceleration for the reach of a control step (reach_box): all thrust on the
-  // lightest axis, and up to 2 m/s of current to catch up with within a step. Only a hint: the
-  // swept bounds after the step decide.
-  const Mat6 M = model_->hydro.M_RB + model_->hydro.M_A;
-  double thrust = 0;
-  for (const auto& t : model_->vehicle.thrusters) thrust += t.max_thrust;
-  max_accel_ = thrust / std::min({M(0, 0), M(1, 1), M(2, 2)}) + 2.0 / model_->sim.control_step;
+  dyn_.hydro = model_->hydro;
+  dyn_.bullet_mass = model_->bullet_mass;
+  dyn_.bullet_inertia = model_->bullet_inertia;
+  max_accel_ = max_accel(dyn_.hydro);
   const HullDef& hull = model_->vehicle.hull;
   lever_ = hull.center_B.norm() + 0.5 * hull.length;
 }
 
+// A bound on the acceleration for the reach of a control step (reach_box): all thrust on the
+// lightest axis, and up to 2 m/s of current to catch up with within a step. Only a hint: the
+// swept bounds after the step decide.
+double Simulator::max_accel(const HydroModel& hydro) const {
+  const Mat6 M = hydro.M_RB + hydro.M_A;
+  double thrust = 0;
+  for (const auto& t : model_->vehicle.thrusters) thrust += t.max_thrust;
+  return thrust / std::min({M(0, 0), M(1, 1), M(2, 2)}) + 2.0 / model_->sim.control_step;
+}
+
+void Simulator::use_coefficients(const CoefficientScale& scale) {
+  if (scale.added_mass == scale_.added_mass && scale.damping == scale_.damping) return;
+  if (scale.nominal()) {
+    dyn_.hydro = model_->hydro;
+    dyn_.bullet_mass = model_->bullet_mass;
+    dyn_.bullet_inertia = model_->bullet_inertia;
+  } else {
+    dyn_ = body_dynamics(model_->vehicle, model_->sim, scale);
+  }
+  scale_ = scale;
+  world_->set_body_mass(dyn_.bullet_mass, dyn_.bullet_inertia);
+  max_accel_ = max_accel(dyn_.hydro);
+}
+
 Simulator::~Simulator() = default;
 
-State Simulator::reset(const Vec6& eta0, const Vec6& nu0, std::uint64_t seed) {
+State Simulator::reset(const Vec6& eta0, const Vec6& nu0, std::uint64_t seed, const CoefficientScale& coefficients) {
+  use_coefficients(coefficients);  // (checks them first: a bad scale leaves the simulator as it was)
   world_->clear_contacts();  // a new episode keeps no contact cache of the last one
   const Model& m = *model_;
   const bool planar = m.sim.mode == Mode::kPlanar;
@@ -104,6 +128,7 @@ State Simulator::reset(const Vec6& eta0, const Vec6& nu0, std::uint64_t seed) {
   s.rpm.assign(n, 0.0);
   s.thrust.assign(n, 0.0);
   s.contact_events.reserve(static_cast<std::size_t>(m.substeps_per_control));
+  s.coefficients = scale_;
   s.current = current_initial(m.current, seed);
   s.current_W = current_velocity_W(m.current, s.current);
   s.body.p_W = eta0.head<3>();
@@ -112,7 +137,7 @@ State Simulator::reset(const Vec6& eta0, const Vec6& nu0, std::uint64_t seed) {
   if (planar) nu_start(2) = nu_start(3) = nu_start(4) = 0.0;
   const Mat3 R = s.body.q_WB.toRotationMatrix();
   const Vec3 v_W = R * nu_start.head<3>(), w_W = R * nu_start.tail<3>();
-  const WorldAcceleration acc = world_acceleration(m, s.body.q_WB, v_W, w_W, s.current_W, Vec6::Zero());
+  const WorldAcceleration acc = world_acceleration(dyn_.hydro, m.sim.mode, s.body.q_WB, v_W, w_W, s.current_W, Vec6::Zero());
   s.body.a_W = acc.a_W;
   s.body.alpha_W = acc.alpha_W;
   s.body.v_half_W = v_W - 0.5 * m.sim.physics_step * acc.a_W;
@@ -180,7 +205,7 @@ bool Simulator::run_substeps(State& s, Path path, Eigen::AlignedBox3d* swept) {
   s.max_contact_impulse = 0.0;
   s.contact_time = 0.0;
   s.free_substeps = 0;
-  SubstepStages stages(m, s);
+  SubstepStages stages(m, dyn_, s);
   for (int k = 0; k < m.substeps_per_control; ++k) {
     const Vec3 v_before = s.body.v_half_W;
     const bool free = path == Path::kFree || (path == Path::kMixed && substep_clear(s.body));
@@ -192,7 +217,7 @@ bool Simulator::run_substeps(State& s, Path path, Eigen::AlignedBox3d* swept) {
       s.touching = false;
       if (swept) swept->extend(hull_box(s.body));
     } else if (!m.static_meshes.empty()) {
-      record_contacts(m, s, world_->contacts(), s.t + (k + 1) * h, h, v_before);
+      record_contacts(m, dyn_.bullet_mass, s, world_->contacts(), s.t + (k + 1) * h, h, v_before);
     }
     // Thrust held over this substep (the rotors' state after the command's jump at its start):
     // its impulse, and its work through the water, [F; M]_B . [nu_r]_B h =

@@ -9,6 +9,7 @@
 #include "docksim/free_surface.h"
 #include "docksim/hull_placement.h"
 #include "docksim/kinematics.h"
+#include "docksim/random.h"
 #include "task/env_sensors.h"
 #include "task/success_tracker.h"
 
@@ -114,7 +115,17 @@ StepResult DockingEnv::reset_to(const Vec3& p_S, double yaw_S, std::uint64_t cur
 }
 
 StepResult DockingEnv::start(const Vec3& p_S, double yaw_S, std::uint64_t current_seed) {
-  state_ = sim_->reset(spawn_pose_W(m_->frame, p_S, yaw_S), Vec6::Zero(), current_seed);
+  // The episode's coefficients from their own stream of the episode seed: the starts, the current
+  // and the noise are those of the same scenario without `coefficients:`.
+  const CoefficientsDef& c = m_->scenario->coefficients;
+  CoefficientScale scale;
+  if (c.scaled()) {
+    Rng rng(derive_seed(current_seed, SeedStream::kCoefficients));
+    auto draw = [&](const std::pair<double, double>& r) { return r.first == r.second ? r.first : uniform(rng, r.first, r.second); };
+    scale.added_mass = draw(c.added_mass);
+    scale.damping = draw(c.damping);
+  }
+  state_ = sim_->reset(spawn_pose_W(m_->frame, p_S, yaw_S), Vec6::Zero(), current_seed, scale);
   success_->reset();
   info_.contact = ContactQuality{};
   info_.reason = EndReason::kNone;  // (not by step == 0 in observe: a first step can diverge)

@@ -28,6 +28,7 @@ struct EpisodeRecord {
   Vec3 final_nose = Vec3::Zero();   // [m] the same at the end
   bool inside_capture = false;      // the nose in the capture volume at the end
   double arrival_speed = 0.0;       // [m/s] nose speed entering the success pose (NaN: not in it)
+  CoefficientScale coefficients;    // the episode's scale factors on added mass and damping (scenario `coefficients:`)
 };
 
 // Called after reset (step 0, action empty) and after every step with the action applied.
