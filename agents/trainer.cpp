@@ -25,6 +25,8 @@ ConfigFields run_fields(RunConfig& c) {
       {"train.eval_episodes", &t.eval_episodes, "episodes per evaluation (paper: 10)", between(1, 1e6)},
       {"train.checkpoint_every", &t.checkpoint_every, "steps between checkpoints (0: end only)", at_least(0)},
       {"train.recent_episodes", &t.recent_episodes, "episodes in the progress line's averages", between(1, 1e6)},
+      {"train.curriculum_steps", &t.curriculum_steps, "start-distance curriculum: training starts reach the scenario's distance at this step (0: off)", at_least(0)},
+      {"train.curriculum_start", &t.curriculum_start, "start-distance curriculum: the first training starts' fraction of the scenario's distance to the goal", between(0, 1, true)},
       {"train.threads", &t.threads, "worker threads (environments in parallel, twin critics side by side); results do not depend on it", between(1, 256)},
   };
   for (const Algorithm& a : algorithms())
@@ -52,7 +54,8 @@ nlohmann::json run_config_json(RunConfig c) {
 }
 
 nlohmann::json with_later_keys(nlohmann::json recorded) {
-  static const std::vector<std::pair<const char*, int>> later = {{"td3.n_step", 1}, {"sac.n_step", 1}};
+  static const std::vector<std::pair<const char*, nlohmann::json>> later = {
+      {"td3.n_step", 1}, {"sac.n_step", 1}, {"train.curriculum_steps", 0}, {"train.curriculum_start", 0.5}};
   for (const auto& [key, value] : later)
     if (recorded.is_object() && !recorded.contains(key)) recorded[key] = value;
   return recorded;

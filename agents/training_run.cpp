@@ -55,6 +55,9 @@ TrainingRun::TrainingRun(const RunConfig& cfg, const TrainOptions& o)
   env0_ = rank_ * N_;
   envs_ = std::make_unique<VecEnv>(o.make_env, N_, pool_, AutoresetMode::kDisabled);
   slots_.resize(static_cast<std::size_t>(N_));
+  if (tc_.curriculum_steps > 0 && !envs_->env(0).set_start_scale(tc_.curriculum_start))
+    throw std::invalid_argument("train.curriculum_steps: this environment has no start distance to scale (only docksim's "
+                                "docking environments have one)");
   last_eval_.success_rate = -1;
   obs_.resize(D_, N_);
   final_obs_.resize(D_, N_);
@@ -125,7 +128,10 @@ void TrainingRun::resume() {
     s.ret = e.at("return").get<double>();
     s.length = e.at("length").get<std::int64_t>();
     s.actions = ar.get_f64(fmt::format("trainer.env.{}.actions", i), static_cast<std::size_t>(s.length * A_));
+    s.start_scale = e.value("start_scale", 1.0);  // (checkpoints before the curriculum: 1)
     Env& env = envs_->env(i);  // the episode replayed in environment i alone (vec_env.h)
+    if (!env.set_start_scale(s.start_scale))
+      throw std::runtime_error(fmt::format("resume: environment {} cannot scale its starts", i));
     StepResult r = env.reset(episode_seed(env0_ + i, s.episode));
     for (std::int64_t t = 0; t < s.length; ++t)
       r = env.step(std::span<const double>(s.actions).subspan(static_cast<std::size_t>(t * A_), static_cast<std::size_t>(A_)));
@@ -167,7 +173,7 @@ void TrainingRun::start() {
     reset_which_.push_back(i);
     reset_seeds_.emplace_back(episode_seed(env0_ + i, 0));
   }
-  const std::vector<VecStep>& first = envs_->reset_some(reset_which_, reset_seeds_);
+  const std::vector<VecStep>& first = reset_envs();
   for (int i = 0; i < N_; ++i) obs_.col(i) = nn::ConstVecMap<float>(first[static_cast<std::size_t>(i)].result.obs.data(), D_);
   agent_->normalizer().update(obs_);
   if (dp_) agent_->sync_statistics();  // every rank's first observations
@@ -221,7 +227,7 @@ void TrainingRun::checkpoint() {
   nlohmann::json envs = nlohmann::json::array(), rec = nlohmann::json::array();
   for (int i = 0; i < N_; ++i) {
     const EnvSlot& s = slots_[static_cast<std::size_t>(i)];
-    envs.push_back({{"episode", s.episode}, {"return", s.ret}, {"length", s.length}});
+    envs.push_back({{"episode", s.episode}, {"return", s.ret}, {"length", s.length}, {"start_scale", s.start_scale}});
     ar.put_f64(fmt::format("trainer.env.{}.actions", i), s.actions);
   }
   for (const auto& [r, s] : recent_) rec.push_back({r, s});
@@ -290,10 +296,25 @@ void TrainingRun::collect() {
     reset_seeds_.emplace_back(episode_seed(env0_ + i, ++s.episode));
   }
   if (!reset_which_.empty()) {
-    const std::vector<VecStep>& first = envs_->reset_some(reset_which_, reset_seeds_);
+    const std::vector<VecStep>& first = reset_envs();
     for (int i : reset_which_) next_obs_.col(i) = nn::ConstVecMap<float>(first[static_cast<std::size_t>(i)].result.obs.data(), D_);
   }
   agent_->normalizer().update(next_obs_);
+}
+
+double TrainingRun::start_scale() const {
+  if (tc_.curriculum_steps <= 0) return 1.0;
+  const double x = std::min(1.0, static_cast<double>(step_) / static_cast<double>(tc_.curriculum_steps));
+  return x >= 1.0 ? 1.0 : tc_.curriculum_start + (1.0 - tc_.curriculum_start) * x;
+}
+
+const std::vector<VecStep>& TrainingRun::reset_envs() {
+  const double f = start_scale();
+  for (int i : reset_which_) {
+    slots_[static_cast<std::size_t>(i)].start_scale = f;
+    envs_->env(i).set_start_scale(f);
+  }
+  return envs_->reset_some(reset_which_, reset_seeds_);
 }
 
 // ---- data parallel: every rank's finished episodes and stop requests -------------------------

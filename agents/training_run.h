@@ -45,7 +45,10 @@ class TrainingRun {
     std::vector<double> actions;       // every action of the current episode, flattened
     double ret = 0;
     std::int64_t length = 0;
+    double start_scale = 1.0;          // the curriculum's start scale of this episode (trainer.h)
   };
+  double start_scale() const;          // the curriculum's start scale for an episode starting now
+  const std::vector<VecStep>& reset_envs();  // the environments of reset_which_ with reset_seeds_, at start_scale()
 
   void start();
   void resume();

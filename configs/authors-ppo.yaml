@@ -11,6 +11,8 @@ train:
   eval_episodes:             10                   # episodes per evaluation (paper: 10)
   checkpoint_every:          10000                # steps between checkpoints (0: end only)
   recent_episodes:           20                   # episodes in the progress line's averages
+  curriculum_steps:          0                    # start-distance curriculum: training starts reach the scenario's distance at this step (0: off)
+  curriculum_start:          0.5                  # start-distance curriculum: the first training starts' fraction of the scenario's distance to the goal
   threads:                   2                    # worker threads: environments in parallel, twin critics side by side (results do not depend on it)
 ppo:
   hidden_sizes:              [400, 300, 200, 100] # hidden layers of the policy mean and value networks (paper)

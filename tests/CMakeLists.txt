@@ -31,6 +31,7 @@ add_executable(docksim_tests
   test_rate_window.cpp
   test_thrust_energy.cpp
   test_coefficients.cpp
+  test_start_scale.cpp
 )
 target_compile_definitions(docksim_tests PRIVATE
   DOCKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DOCKSIM_CLI="$<TARGET_FILE:docksim_cli>")

@@ -210,30 +210,73 @@ TEST(RlResume, DockingEpisodesReplayBitForBitInAUsedOrFreshEnvironment) {
   }
 }
 
-TEST(RlResume, Td3OnThePaperTaskResumesMidEpisodeBitIdentically) {
-  TempDir a("a"), b("b");
-  RunConfig c = small_config("td3", 240);
+// A small TD3 on the paper task, checkpointed half way, without periodic evaluations.
+RunConfig small_docking_td3(std::int64_t steps) {
+  RunConfig c = small_config("td3", steps);
   c.of<Td3Config>().hidden_sizes = {16};
   c.of<Td3Config>().batch_size = 16;
   c.of<Td3Config>().learning_starts = 50;
-  c.train.checkpoint_every = 120;
+  c.train.checkpoint_every = steps / 2;
   c.train.eval_every = 0;
   c.train.eval_episodes = 1;
+  return c;
+}
+
+// Trains c on the paper task straight into a, and to half its steps then resumed into b; expects
+// the same policy and log. Returns the half-way checkpoint's first environment (its episode under way).
+nlohmann::json expect_docking_resume(const RunConfig& c, const TempDir& a, const TempDir& b) {
   TrainOptions o;
   o.make_env = docking_env_factory(paper_2d());
   o.run_dir = a.str();
   train(c, o);
   RunConfig half = c;
-  half.train.steps = 120;
+  half.train.steps = c.train.steps / 2;
   o.run_dir = b.str();
   train(half, o);
-  const Archive ck = Archive::load(b / "checkpoint.npz");
-  EXPECT_GT(ck.meta.at("trainer").at("envs").at(0).at("length").get<int>(), 0) << "checkpoint not mid-episode";
+  const nlohmann::json env0 = Archive::load(b / "checkpoint.npz").meta.at("trainer").at("envs").at(0);
+  EXPECT_GT(env0.at("length").get<int>(), 0) << "checkpoint not mid-episode";
   o.resume = true;
   train(c, o);
   EXPECT_EQ(read_text(a / "policy.npz"), read_text(b / "policy.npz"));
   const std::vector<std::string> wall = {"steps_per_s", "wall_time_s"};
   EXPECT_EQ(strip_columns(read_text(a / "train_log.csv"), wall), strip_columns(read_text(b / "train_log.csv"), wall));
+  return env0;
+}
+
+TEST(RlResume, Td3OnThePaperTaskResumesMidEpisodeBitIdentically) {
+  TempDir a("a"), b("b");
+  expect_docking_resume(small_docking_td3(240), a, b);
+}
+
+// The start-distance curriculum (train.curriculum_steps) on the docking task: the checkpoint keeps
+// each episode's start scale, so a run resumed mid-episode and mid-curriculum is the straight run
+// bit for bit; the curriculum changes the run; an environment without start distances refuses it.
+TEST(RlResume, Td3WithAStartCurriculumResumesMidEpisodeBitIdentically) {
+  TempDir a("ca"), b("cb"), plain("cp");
+  RunConfig c = small_docking_td3(400);
+  c.train.curriculum_steps = 600;
+  c.train.curriculum_start = 0.4;
+  const double f = expect_docking_resume(c, a, b).at("start_scale").get<double>();
+  EXPECT_GT(f, 0.4);
+  EXPECT_LT(f, 1.0) << "checkpoint not mid-curriculum";
+  RunConfig off = c;
+  off.train.curriculum_steps = 0;
+  TrainOptions o;
+  o.make_env = docking_env_factory(paper_2d());
+  o.run_dir = plain.str();
+  train(off, o);
+  const std::vector<std::string> wall = {"steps_per_s", "wall_time_s"};
+  EXPECT_NE(strip_columns(read_text(a / "train_log.csv"), wall), strip_columns(read_text(plain / "train_log.csv"), wall));
+
+  TempDir toy("ct");
+  RunConfig t = tiny_config("td3", 100);
+  t.train.curriculum_steps = 50;
+  try {
+    train_toy(t, toy.str());
+    ADD_FAILURE() << "a curriculum on the toy task (no start distance) was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("train.curriculum_steps: this environment has no start distance"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

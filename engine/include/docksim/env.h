@@ -76,6 +76,9 @@ class DockingEnv final : public Env {
   // reset()'s spawns are kept clear of the station by the scenario reader).
   StepResult reset_to(const Vec3& p_S, double yaw_S, std::uint64_t current_seed = 0);
   StepResult step(std::span<const double> action) override;
+  // Starts drawn by reset() at f times the spawn's offset from the goal (its bearing and heading
+  // kept; a start whose hull then cuts the station or a map solid is drawn again); f in (0, 1].
+  bool set_start_scale(double f) override;
 
   const State& state() const { return state_; }
   const Model& model() const { return *model_; }
@@ -103,6 +106,7 @@ class DockingEnv final : public Env {
   std::unique_ptr<Simulator> sim_;
   State state_;
   Rng rng_;
+  double start_scale_ = 1.0;         // set_start_scale
   std::vector<double> commands_;     // full thruster command vector
   std::vector<double> n_norm_, thrust_act_;
   StepInfo info_;

@@ -64,6 +64,10 @@ class Env {
   // New episode; with a seed the environment's RNG is re-seeded, without one it continues.
   virtual StepResult reset(std::optional<std::uint64_t> seed = std::nullopt) = 0;
   virtual StepResult step(std::span<const double> action) = 0;
+  // A start-distance curriculum (the trainer's train.curriculum_steps): the following resets draw
+  // their starts f times as far from the goal as the task defines (0 < f <= 1; 1: as defined).
+  // Returns false if this environment has no start distance to scale (then only f = 1 is valid).
+  virtual bool set_start_scale(double f) { return f == 1.0; }
 };
 
 using EnvFactory = std::function<std::unique_ptr<Env>()>;

@@ -76,21 +76,44 @@ StepResult DockingEnv::reset(std::optional<std::uint64_t> seed) {
   // from the station's bounds, so a drawn start never cuts into the station.) A start whose hull
   // cuts a map obstacle or the seabed is drawn again: spawns are uniform over the free part of
   // the region (no draw is repeated in a map without solids, so those runs are unchanged).
-  Spawn sp = draw_spawn(m_->scenario->task.spawn, m_->scenario->station.docking.goal_S, model_->sim.mode, rng_);
-  if (HullPlacement::has_map_solids(*m_->scenario)) {
+  // A curriculum's start scale (set_start_scale) moves the start toward the goal along its bearing;
+  // such a start may cut the station, so it is tested against every solid, not only the map's.
+  const Vec3& goal = m_->scenario->station.docking.goal_S;
+  const bool scaled = start_scale_ != 1.0;
+  auto draw = [&] {
+    Spawn s = draw_spawn(m_->scenario->task.spawn, goal, model_->sim.mode, rng_);
+    if (scaled) s.p_S = goal + start_scale_ * (s.p_S - goal);
+    return s;
+  };
+  Spawn sp = draw();
+  if (scaled || HullPlacement::has_map_solids(*m_->scenario)) {
     const HullPlacement& placement = m_->placement();
+    auto blocked = [&](const Spawn& s) {
+      const Vec3 p_W = m_->frame.to_world(s.p_S);
+      const Quat q_WB = spawn_attitude(s.yaw_S);
+      return scaled ? placement.solid_at(p_W, q_WB).has_value() : placement.map_solid_at(p_W, q_WB);
+    };
     constexpr int kMaxDraws = 1000;
-    for (int draws = 1; placement.map_solid_at(m_->frame.to_world(sp.p_S), spawn_attitude(sp.yaw_S)); ++draws) {
+    for (int draws = 1; blocked(sp); ++draws) {
       if (draws == kMaxDraws)
         throw std::invalid_argument(fmt::format(
-            "{}: task.spawn: {} starts drawn from the spawn region in a row put the vehicle's hull into a map "
-            "obstacle or the seabed (the last at ({:g}, {:g}, {:g}) m in the station frame, in {}): move the "
-            "region into free water", m_->scenario->file, kMaxDraws, sp.p_S.x(), sp.p_S.y(), sp.p_S.z(),
-            placement.solid_at(m_->frame.to_world(sp.p_S), spawn_attitude(sp.yaw_S)).value_or("a solid")));
-      sp = draw_spawn(m_->scenario->task.spawn, m_->scenario->station.docking.goal_S, model_->sim.mode, rng_);
+            "{}: task.spawn: {} starts drawn from the spawn region{} in a row put the vehicle's hull into {} (the "
+            "last at ({:g}, {:g}, {:g}) m in the station frame, in {}): {}", m_->scenario->file, kMaxDraws,
+            scaled ? fmt::format(" at {:g} of its distance from the goal (a start-distance curriculum)", start_scale_) : "",
+            scaled ? "a solid" : "a map obstacle or the seabed", sp.p_S.x(), sp.p_S.y(), sp.p_S.z(),
+            placement.solid_at(m_->frame.to_world(sp.p_S), spawn_attitude(sp.yaw_S)).value_or("a solid"),
+            scaled ? "start the curriculum farther out (train.curriculum_start)" : "move the region into free water"));
+      sp = draw();
     }
   }
   return start(sp.p_S, sp.yaw_S, rng_());
+}
+
+bool DockingEnv::set_start_scale(double f) {
+  if (!(f > 0.0 && f <= 1.0))
+    throw std::invalid_argument(fmt::format("start scale must be in (0, 1] (got {:g})", f));
+  start_scale_ = f;
+  return true;
 }
 
 Quat DockingEnv::spawn_attitude(double yaw_S) const {

@@ -61,6 +61,12 @@ struct TrainerConfig {
   std::int64_t eval_episodes = 10;      // episodes per evaluation (paper: 10)
   std::int64_t checkpoint_every = 10000;  // steps between checkpoints (0: at the end only)
   std::int64_t recent_episodes = 20;    // window of the progress line's return and success rate
+  std::int64_t curriculum_steps = 0;    // start-distance curriculum (0: off): a training episode that
+                                        // starts at step t starts f(t) times as far from the goal as
+                                        // the scenario's spawn, f rising linearly from
+                                        // curriculum_start at step 0 to 1 at this step (Env::set_start_scale);
+                                        // the periodic evaluations always use the scenario's starts
+  double curriculum_start = 0.5;        // f(0), in (0, 1]
   std::int64_t threads = 2;             // worker threads (the calling one included): environments
                                         // stepped in parallel, the twin critics of TD3/SAC side by
                                         // side; results are bit-identical for any value
