@@ -39,7 +39,7 @@ target_link_libraries(docksim_rl
 
 # Sweeps (sweep/): sweep files, cell claims, aggregation over a sweep directory.
 add_library(docksim_sweep sweep/sweep_spec.cpp sweep/cell_claim.cpp sweep/sweep_status.cpp
-  sweep/sweep_aggregate.cpp sweep/sweep_outputs.cpp sweep/sweep_tables.cpp)
+  sweep/sweep_aggregate.cpp sweep/sweep_outputs.cpp sweep/sweep_tables.cpp sweep/sweep_compare.cpp)
 target_include_directories(docksim_sweep PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(docksim_sweep PUBLIC docksim_rl PRIVATE fmt::fmt yaml-cpp)
 

@@ -15,6 +15,7 @@ add_executable(docksim_cli
   docksim/run_writer.cpp
   docksim/controllers.cpp
   docksim/cmd_sweep.cpp
+  docksim/cmd_compare.cpp
   docksim/sweep_cell.cpp
   docksim/sweep_pool.cpp
   docksim/sweep_slurm.cpp

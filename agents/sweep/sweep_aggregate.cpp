@@ -1,6 +1,7 @@
 #include "docksim/agents/sweep/sweep_aggregate.h"
 
 #include <algorithm>
+#include <functional>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -91,6 +92,46 @@ std::vector<double> linspace(double a, double b, int n) {
 
 }  // namespace
 
+json rliable_numbers(const std::map<std::string, agents::ScoreMatrix>& scores, const std::vector<std::string>& methods,
+                     int reps, const std::function<std::uint64_t()>& next_seed) {
+  json j;
+  json agg = json::object(), profile = json::object(), poi = json::array();
+  const std::vector<double> taus = linspace(0.0, 1.0, 101);
+  profile["taus"] = taus;
+  for (const auto& [m, x] : scores) {
+    const auto e = agents::stratified_bootstrap(
+        x,
+        [](const agents::ScoreMatrix& s) {
+          return std::vector<double>{agents::aggregate_median(s), agents::aggregate_iqm(s), agents::aggregate_mean(s),
+                                     agents::aggregate_optimality_gap(s)};
+        },
+        reps, next_seed());
+    agg[m] = {{"runs", x.rows()}, {"tasks", x.cols()}, {"median", interval(e, 0)}, {"iqm", interval(e, 1)},
+              {"mean", interval(e, 2)}, {"optimality_gap", interval(e, 3)}};
+    const auto p = agents::stratified_bootstrap(
+        x, [&](const agents::ScoreMatrix& s) { return agents::score_distribution(s, taus); }, reps, next_seed());
+    profile[m] = {{"point", p.point}, {"low", p.low}, {"high", p.high}};
+  }
+  for (std::size_t a = 0; a < methods.size(); ++a)
+    for (std::size_t b = 0; b < methods.size(); ++b) {
+      if (a == b || !scores.count(methods[a]) || !scores.count(methods[b])) continue;
+      const auto e = agents::stratified_bootstrap(
+          scores.at(methods[a]), scores.at(methods[b]),
+          [](const agents::ScoreMatrix& x, const agents::ScoreMatrix& y) {
+            return std::vector<double>{agents::probability_of_improvement(x, y)};
+          },
+          reps, next_seed());
+      json p = interval(e, 0);
+      p["x"] = methods[a];
+      p["y"] = methods[b];
+      poi.push_back(p);
+    }
+  j["aggregate"] = agg;
+  j["performance_profile"] = profile;
+  j["probability_of_improvement"] = poi;
+  return j;
+}
+
 json aggregate_numbers(const SweepSpec& spec, const std::vector<Cell>& cells, const std::string& out) {
   // ---- methods, tasks, and the finished runs -----------------------------------------------
   std::vector<std::string> tasks, methods;
@@ -177,40 +218,7 @@ json aggregate_numbers(const SweepSpec& spec, const std::vector<Cell>& cells, co
   j["matrix_seeds"] = matrix_seeds;
 
   // ---- rliable: aggregate metrics, probability of improvement, performance profiles --------
-  json agg = json::object(), profile = json::object(), poi = json::array();
-  const std::vector<double> taus = linspace(0.0, 1.0, 101);
-  profile["taus"] = taus;
-  for (const auto& [m, x] : scores) {
-    const auto e = agents::stratified_bootstrap(
-        x,
-        [](const agents::ScoreMatrix& s) {
-          return std::vector<double>{agents::aggregate_median(s), agents::aggregate_iqm(s), agents::aggregate_mean(s),
-                                     agents::aggregate_optimality_gap(s)};
-        },
-        reps, next_seed());
-    agg[m] = {{"runs", x.rows()}, {"tasks", x.cols()}, {"median", interval(e, 0)}, {"iqm", interval(e, 1)},
-              {"mean", interval(e, 2)}, {"optimality_gap", interval(e, 3)}};
-    const auto p = agents::stratified_bootstrap(
-        x, [&](const agents::ScoreMatrix& s) { return agents::score_distribution(s, taus); }, reps, next_seed());
-    profile[m] = {{"point", p.point}, {"low", p.low}, {"high", p.high}};
-  }
-  for (std::size_t a = 0; a < methods.size(); ++a)
-    for (std::size_t b = 0; b < methods.size(); ++b) {
-      if (a == b || !scores.count(methods[a]) || !scores.count(methods[b])) continue;
-      const auto e = agents::stratified_bootstrap(
-          scores[methods[a]], scores[methods[b]],
-          [](const agents::ScoreMatrix& x, const agents::ScoreMatrix& y) {
-            return std::vector<double>{agents::probability_of_improvement(x, y)};
-          },
-          reps, next_seed());
-      json p = interval(e, 0);
-      p["x"] = methods[a];
-      p["y"] = methods[b];
-      poi.push_back(p);
-    }
-  j["aggregate"] = agg;
-  j["performance_profile"] = profile;
-  j["probability_of_improvement"] = poi;
+  j.update(rliable_numbers(scores, methods, reps, next_seed));
 
   // ---- sample efficiency: IQM success of the periodic evaluations, at the steps all have ----
   json eff = json::object();

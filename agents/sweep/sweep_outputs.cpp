@@ -27,12 +27,6 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// Runs a command; its output goes to `log`. Returns the exit status (-1: did not run).
-int run_command(const std::string& cmd, const std::string& log) {
-  const int status = std::system((cmd + " > " + shell_quote(log) + " 2>&1").c_str());
-  return status == -1 ? -1 : WIFEXITED(status) ? WEXITSTATUS(status) : 128;
-}
-
 }  // namespace
 
 AggregateResult aggregate_sweep(const SweepSpec& spec, const std::vector<Cell>& cells, const std::string& out,

@@ -27,6 +27,37 @@ std::string joined(const json& a, int digits = 1) {
 
 }  // namespace
 
+std::string rliable_markdown(const json& j, const std::vector<std::string>& methods) {
+  std::string md = "| method | runs | median | IQM | mean | optimality gap |\n|---|---|---|---|---|---|\n";
+  for (const auto& m : methods) {
+    if (!j["aggregate"].contains(m)) continue;
+    const json& a = j["aggregate"][m];
+    md += fmt::format("| {} | {} | {} | {} | {} | {} |\n", m, a["runs"].get<int>(), ci(a["median"], 3),
+                      ci(a["iqm"], 3), ci(a["mean"], 3), ci(a["optimality_gap"], 3));
+  }
+  md += "\nThe optimality gap is 1 − mean(min(score, 1)): the shortfall from docking every time (lower is better).\n\n";
+
+  md += "### Probability of improvement\n\nP(X > Y): the chance that a run of X scores higher than a run of Y on a "
+        "task (Mann–Whitney U over run pairs, ties counting half), averaged over tasks.\n\n"
+        "| X | Y | P(X > Y) [95% CI] |\n|---|---|---|\n";
+  for (const auto& p : j["probability_of_improvement"])
+    md += fmt::format("| {} | {} | {} |\n", p["x"].get<std::string>(), p["y"].get<std::string>(), ci(p, 3));
+
+  md += "\n### Performance profile\n\nThe fraction of runs × tasks with a success rate above τ (rliable's score "
+        "distribution; the curve over τ ∈ [0, 1] is in the figure).\n\n| method | τ = 0.25 | τ = 0.5 | τ = 0.75 | "
+        "τ = 0.9 | τ = 0.95 |\n|---|---|---|---|---|---|\n";
+  const json& prof = j["performance_profile"];
+  for (const auto& m : methods) {
+    if (!prof.contains(m)) continue;
+    md += "| " + m;
+    for (int k : {25, 50, 75, 90, 95})
+      md += " | " + ci(json{{"point", prof[m]["point"][k]}, {"low", prof[m]["low"][k]}, {"high", prof[m]["high"][k]}}, 2);
+    md += " |\n";
+  }
+
+  return md;
+}
+
 std::string results_markdown(const json& j, const json& figures) {
   const auto tasks = j["tasks"].get<std::vector<std::string>>();
   const auto methods = j["methods"].get<std::vector<std::string>>();
@@ -63,34 +94,8 @@ std::string results_markdown(const json& j, const json& figures) {
 
   // ---- over the tasks: rliable ------------------------------------------------------------
   md += fmt::format("## Over all {} tasks (rliable)\n\nSuccess rate of runs × tasks; a method's runs are the seeds "
-                    "finished on every task.\n\n| method | runs | median | IQM | mean | optimality gap |\n"
-                    "|---|---|---|---|---|---|\n", tasks.size());
-  for (const auto& m : methods) {
-    if (!j["aggregate"].contains(m)) continue;
-    const json& a = j["aggregate"][m];
-    md += fmt::format("| {} | {} | {} | {} | {} | {} |\n", m, a["runs"].get<int>(), ci(a["median"], 3),
-                      ci(a["iqm"], 3), ci(a["mean"], 3), ci(a["optimality_gap"], 3));
-  }
-  md += "\nThe optimality gap is 1 − mean(min(score, 1)): the shortfall from docking every time (lower is better).\n\n";
-
-  md += "### Probability of improvement\n\nP(X > Y): the chance that a run of X scores higher than a run of Y on a "
-        "task (Mann–Whitney U over run pairs, ties counting half), averaged over tasks.\n\n"
-        "| X | Y | P(X > Y) [95% CI] |\n|---|---|---|\n";
-  for (const auto& p : j["probability_of_improvement"])
-    md += fmt::format("| {} | {} | {} |\n", p["x"].get<std::string>(), p["y"].get<std::string>(), ci(p, 3));
-
-  md += "\n### Performance profile\n\nThe fraction of runs × tasks with a success rate above τ (rliable's score "
-        "distribution; the curve over τ ∈ [0, 1] is in the figure).\n\n| method | τ = 0.25 | τ = 0.5 | τ = 0.75 | "
-        "τ = 0.9 | τ = 0.95 |\n|---|---|---|---|---|---|\n";
-  const json& prof = j["performance_profile"];
-  for (const auto& m : methods) {
-    if (!prof.contains(m)) continue;
-    md += "| " + m;
-    for (int k : {25, 50, 75, 90, 95})
-      md += " | " + ci(json{{"point", prof[m]["point"][k]}, {"low", prof[m]["low"][k]}, {"high", prof[m]["high"][k]}}, 2);
-    md += " |\n";
-  }
-
+                    "finished on every task.\n\n", tasks.size());
+  md += rliable_markdown(j, methods);
   md += "\n### Sample efficiency\n\nIQM over runs × tasks of the success rate of the deterministic evaluations "
         "during training (at the steps every run has).\n\n| method | evaluations | first step: IQM [95% CI] | last step: "
         "IQM [95% CI] |\n|---|---|---|---|\n";

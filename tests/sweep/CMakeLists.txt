@@ -3,7 +3,8 @@
 # on this machine), slurm (a one-node Slurm cluster started by the test fixture).
 # With DOCKSIM_REQUIRE_CLUSTER_TESTS=1 in the environment (.ci/run) a missing mpirun or Slurm
 # fails the mpi and slurm tests instead of skipping them.
-add_executable(docksim_sweep_tests test_sweep_spec.cpp test_cell_claim.cpp test_rliable_metrics.cpp)
+add_executable(docksim_sweep_tests test_sweep_spec.cpp test_cell_claim.cpp test_rliable_metrics.cpp
+  test_sweep_compare.cpp)
 target_compile_definitions(docksim_sweep_tests PRIVATE DOCKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(docksim_sweep_tests PRIVATE docksim_sweep GTest::gtest_main)
 gtest_discover_tests(docksim_sweep_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)

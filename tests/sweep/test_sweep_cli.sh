@@ -61,6 +61,20 @@ check "figures drawn" "$([ -s "$out/aggregate/figures/performance_profile.png" ]
 check "rliable's point estimates from the exported matrices (scipy, numpy)" $?
 cat "$tmp/rliable.txt"
 grep -q "| ppo | 2 | " "$out/aggregate/results.md"; check "results table" $?
+# docksim compare: the sweep's two methods as two sources; its POI pairs are the sweep's own.
+"$bin" compare "PPO=$out:ppo" "TD3=$out:td3" --out "$tmp/cmp" --bootstrap 200 > "$tmp/cmp.txt" 2>&1
+check "compare exit status" $?
+check "compare.md and the figures" "$([ -s "$tmp/cmp/compare.md" ] && [ -s "$tmp/cmp/figures/probability_of_improvement.png" ]; echo $?)"
+"$py" - "$out/aggregate/aggregate.json" "$tmp/cmp/compare.json" <<'PY'
+import json, sys
+a, c = (json.load(open(f)) for f in sys.argv[1:3])
+poi = lambda j, x, y: next(p["point"] for p in j["probability_of_improvement"] if p["x"] == x and p["y"] == y)
+assert abs(poi(a, "ppo", "td3") - poi(c, "PPO", "TD3")) < 1e-12, (poi(a, "ppo", "td3"), poi(c, "PPO", "TD3"))
+PY
+check "compare's P(PPO > TD3) is the sweep's P(ppo > td3)" $?
+expect_error "compare: one method" "sources: At least 2 required" "$bin" compare "PPO=$out:ppo" --out "$tmp/cmp2"
+expect_error "compare: missing scores" "nope.csv: T: cannot open file" "$bin" compare "PPO=$out:ppo" "T=$out:nope" --out "$tmp/cmp2"
+check "compare writes nothing for bad input" "$([ ! -e "$tmp/cmp2" ]; echo $?)"
 
 # ---- the aggregate of varied scores (fabricated evaluations: 2 tasks x 3 methods x 5 seeds) -----------
 fout=$tmp/f

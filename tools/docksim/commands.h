@@ -19,5 +19,6 @@ Action add_map(CLI::App& app);
 Action add_render(CLI::App& app);
 Action add_report(CLI::App& app);
 Action add_sweep(CLI::App& app);
+Action add_compare(CLI::App& app);
 
 }  // namespace docksim::cli

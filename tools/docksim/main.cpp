@@ -39,6 +39,9 @@ int main(int argc, char** argv) {
   actions[report] = docksim::cli::add_report(*report);
   auto* sweep = app.add_subcommand("sweep", "Run a grid of training runs and evaluations (local, MPI or Slurm) and aggregate it");
   actions[sweep] = docksim::cli::add_sweep(*sweep);
+  auto* compare = app.add_subcommand("compare", "Compare methods of different sweeps (rliable: IQM, probability of improvement, "
+                                      "performance profiles)");
+  actions[compare] = docksim::cli::add_compare(*compare);
   docksim::cli::check_numeric_options(app);
   try {
     app.parse(argc, argv);

@@ -15,11 +15,15 @@
 // unfinished cells are listed, not guessed.
 #pragma once
 
+#include <cstdint>
+#include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "docksim/agents/rliable_metrics.h"
 #include "docksim/agents/sweep/sweep_spec.h"
 
 namespace docksim::sweep {
@@ -37,6 +41,14 @@ struct AggregateResult {
   std::vector<std::string> notes;     // e.g. figures skipped and why
   nlohmann::json numbers;             // aggregate.json
 };
+
+// rliable's numbers over runs × tasks score matrices (one per method): "aggregate" (median, IQM,
+// mean, optimality gap with 95 % stratified-bootstrap CIs), "performance_profile" and
+// "probability_of_improvement" of every ordered pair of methods; each bootstrap seeded by
+// next_seed(), in a fixed order (methods in map order, then the pairs in `methods` order).
+nlohmann::json rliable_numbers(const std::map<std::string, agents::ScoreMatrix>& scores,
+                               const std::vector<std::string>& methods, int reps,
+                               const std::function<std::uint64_t()>& next_seed);
 
 // The numbers (aggregate.json) of the finished cells: no files are written.
 nlohmann::json aggregate_numbers(const SweepSpec& spec, const std::vector<Cell>& cells, const std::string& out);

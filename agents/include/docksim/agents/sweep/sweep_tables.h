@@ -5,11 +5,15 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 namespace docksim::sweep {
 
 std::string results_markdown(const nlohmann::json& aggregate, const nlohmann::json& figures);
+// Its rliable part (rliable_numbers' keys of j): the median / IQM / mean / optimality-gap table,
+// the probability of improvement of each pair and the performance profile at a few thresholds.
+std::string rliable_markdown(const nlohmann::json& j, const std::vector<std::string>& methods);
 
 }  // namespace docksim::sweep
