@@ -3,6 +3,7 @@
 # table and figure docs/results.md shows, then says whether anything differs from the commit:
 #   - each sweep's aggregate (`docksim sweep SWEEP --aggregate`: results.md, aggregate.json,
 #     figures/) for every sweep whose aggregate/ is committed;
+#   - the comparisons of methods across sweeps (docksim compare -> results/agents/compare-*);
 #   - the paper-experiment tables (tools/results_tables.py) into results/paper-experiment/tables.md;
 #   - the robustness table from its eval JSON (tools/robustness.py --table-only);
 #   - the second-side check of every success flag (tools/check_final_noses.py: exit 1 if a flag's
@@ -20,6 +21,17 @@ for sweep in sweeps/*.yaml; do
     "$bin" sweep "$sweep" --aggregate > /dev/null
   fi
 done
+# Methods of different sweeps compared (docksim compare: IQM, probability of improvement, profiles).
+# TD3's cells ran on the *-shaped scenarios: the same starts and success test, another reward.
+echo "== docksim compare -> results/agents/compare-2d"
+"$bin" compare PPO=results/agents/ppo "TD3 one-step=results/agents/td3-shaped-2e5" \
+  "TD3 3-step=results/agents/td3-shaped-2e5-nstep3" --task paper-2d-shaped=paper-2d \
+  --out results/agents/compare-2d --force > /dev/null
+if [ -f results/agents/td3-pyramid-3d-nstep3/aggregate/scores/td3.csv ]; then
+  echo "== docksim compare -> results/agents/compare-3d"
+  "$bin" compare PPO=results/agents/ppo "TD3 3-step=results/agents/td3-pyramid-3d-nstep3" \
+    --task pyramid-3d-shaped=pyramid-3d --out results/agents/compare-3d --force > /dev/null
+fi
 echo "== tools/results_tables.py -> results/paper-experiment/tables.md"
 /usr/bin/python3 tools/results_tables.py > results/paper-experiment/tables.md
 echo "== tools/robustness.py --table-only -> results/robustness/robustness.md"
