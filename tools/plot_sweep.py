@@ -118,7 +118,9 @@ def main():
     fig.savefig(os.path.join(a.out, "probability_of_improvement.png"), dpi=110)
     plt.close(fig)
 
-    # ---- sample efficiency -------------------------------------------------------------------
+    # ---- sample efficiency (none in a comparison of sweeps: its curves stay in the sweeps) -----
+    if not any(c.get("steps") for c in j["sample_efficiency"].values()):
+        return 0
     fig, ax = plt.subplots(figsize=(6.5, 4.5))
     for m in methods:
         c = j["sample_efficiency"].get(m)
