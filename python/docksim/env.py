@@ -122,7 +122,9 @@ class DockingEnv(EnvBase):
     @property
     def state(self) -> dict[str, Any]:
         """t [s], eta = [x y z phi theta psi] (NED), nu = [u v w p q r] (body), nose (relative to
-        the goal, station frame), rpm and the commands held in the last step."""
+        the goal, station frame), rpm, the commands held in the last step, and coefficients: the
+        episode's scale factors {added_mass, damping} on the vehicle's (a scenario's
+        `coefficients:`, drawn per episode for domain randomisation; 1 and 1 without it)."""
         return self._core.state()
 
     @property

@@ -75,7 +75,8 @@ class EnvCore {
   }
 
   // The vehicle's state: time, pose eta (NED) and body velocity nu (SNAME), the nose relative to
-  // the goal in the station frame, rotor speeds and the commands held in the last step.
+  // the goal in the station frame, rotor speeds, the commands held in the last step, and the
+  // episode's scale factors on the vehicle's added mass and damping (a scenario's coefficients:).
   py::dict state() const {
     Busy busy(mu_);
     const State& s = env_.state();
@@ -88,6 +89,10 @@ class EnvCore {
     d["nose"] = py::array_t<double>(3, nose.data());
     d["rpm"] = py::array_t<double>(static_cast<py::ssize_t>(s.rpm.size()), s.rpm.data());
     d["commands"] = py::array_t<double>(static_cast<py::ssize_t>(s.commands.size()), s.commands.data());
+    py::dict coefficients;
+    coefficients["added_mass"] = s.coefficients.added_mass;
+    coefficients["damping"] = s.coefficients.damping;
+    d["coefficients"] = coefficients;
     return d;
   }
 

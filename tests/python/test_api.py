@@ -128,6 +128,23 @@ def test_overrides_as_keywords_and_as_a_dict():
     assert a[1] == pytest.approx(0.5, abs=1e-6)  # nose y in the station frame: the list-valued override
 
 
+def test_state_reports_the_episodes_coefficients():
+    plain = docksim.make("paper-2d")
+    plain.reset(seed=0)
+    assert plain.state["coefficients"] == {"added_mass": 1.0, "damping": 1.0}
+    dr = docksim.make("paper-2d-shaped-dr")
+    drawn = set()
+    for seed in range(5):
+        dr.reset(seed=seed)
+        c = dr.state["coefficients"]
+        assert 0.8 <= c["added_mass"] < 1.2 and 0.8 <= c["damping"] < 1.2
+        drawn.add(c["added_mass"])
+    assert len(drawn) == 5, "one draw per episode"
+    fixed = docksim.make("paper-2d", coefficients__added_mass=1.2)
+    fixed.reset(seed=0)
+    assert fixed.state["coefficients"] == {"added_mass": 1.2, "damping": 1.0}
+
+
 def test_a_bad_override_names_the_file_line_key_and_override(scenarios):
     with pytest.raises(docksim.LoadError) as e:
         docksim.make("paper-2d", time__max_steps=0)
