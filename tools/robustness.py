@@ -102,9 +102,11 @@ def controllers(task):
     # (sweeps/agents-td3-shaped-2e5.yaml): each finished seed's policy_best.npz, for the issue's
     # "the TD3 2D policy still docks in a 0.3 m/s cross-current".
     # The same with 3-step TD targets (sweeps/ablation-td3-nstep.yaml), seed for seed.
-    for sweep, label in (("td3-shaped-2e5", "TD3 shaped, 2e5 steps"),
-                         ("td3-shaped-2e5-nstep3", "TD3 shaped, 2e5 steps, 3-step targets")):
-        for seed, p in finished_seeds(sweep, "td3"):
+    # SAC in the 3-step setting (sweeps/ablation-sac-nstep.yaml), each seed once finished.
+    for sweep, algo, label in (("td3-shaped-2e5", "td3", "TD3 shaped, 2e5 steps"),
+                               ("td3-shaped-2e5-nstep3", "td3", "TD3 shaped, 2e5 steps, 3-step targets"),
+                               ("sac-shaped-2e5-nstep3", "sac", "SAC shaped, 2e5 steps, 3-step targets")):
+        for seed, p in finished_seeds(sweep, algo):
             ctrl.append((f"{sweep}-{seed}", f"{label} ({seed}, policy_best)", p))
     return ctrl
 
