@@ -4,8 +4,6 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <set>
-#include <sstream>
 
 #include <fmt/format.h>
 
@@ -47,31 +45,17 @@ std::string scores_file(const CompareSource& s) {
 Scores read_scores(const CompareSource& s, const std::map<std::string, std::string>& names) {
   Scores out;
   out.file = scores_file(s);
-  std::ifstream in(out.file);
-  if (!in) throw LoadError({out.file, 0, 0}, s.label, "cannot open file (missing or unreadable)");
-  std::string line;
-  int n = 0;
-  while (std::getline(in, line)) {
-    ++n;
-    std::vector<std::string> cells;
-    std::stringstream ss(line);
-    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
-    if (n == 1) {
-      for (const auto& t : cells) out.tasks.push_back(names.count(t) ? names.at(t) : t);
-      continue;
-    }
-    if (cells.size() != out.tasks.size())
-      throw LoadError({out.file, n, 1}, s.label, fmt::format("expected {} scores (got {})", out.tasks.size(), cells.size()));
-    std::vector<double> row;
-    for (const auto& c : cells) {
-      char* end = nullptr;
-      const double v = std::strtod(c.c_str(), &end);
-      if (c.empty() || *end != '\0' || !std::isfinite(v) || v < 0 || v > 1)
-        throw LoadError({out.file, n, 1}, s.label, fmt::format("expected a success rate in [0, 1] (got '{}')", c));
-      row.push_back(v);
-    }
-    out.rows.push_back(row);
-  }
+  std::error_code ec;
+  if (!fs::is_regular_file(out.file, ec))
+    throw LoadError({out.file, 0, 0}, s.label, "cannot open file (missing or unreadable)");
+  const CsvTable t = read_numeric_csv(out.file);  // header of task names, one row per run
+  for (const auto& task : t.header) out.tasks.push_back(names.count(task) ? names.at(task) : task);
+  for (std::size_t r = 0; r < t.rows.size(); ++r)
+    for (std::size_t c = 0; c < t.rows[r].size(); ++c)
+      if (t.rows[r][c] < 0 || t.rows[r][c] > 1)
+        throw LoadError({out.file, t.row_lines[r], static_cast<int>(c) + 1}, s.label,
+                        fmt::format("expected a success rate in [0, 1] (got {:g})", t.rows[r][c]));
+  out.rows = t.rows;
   if (out.tasks.empty() || out.rows.empty())
     throw LoadError({out.file, 0, 0}, s.label, "no runs (expected a header of task names and one row per run)");
   return out;

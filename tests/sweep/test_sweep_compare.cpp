@@ -70,7 +70,7 @@ TEST(SweepCompare, BadInputsNameTheFileOrTheLabel) {
   EXPECT_NE(error_of(spec({{"x", a, ""}, {"y", b, ""}})).find("no task common to every method (got x: paper-2d; y: pyramid-3d)"),
             std::string::npos) << error_of(spec({{"x", a, ""}, {"y", b, ""}}));
   EXPECT_NE(error_of(spec({{"x", a, ""}, {"x", a, ""}})).find("x: label given twice"), std::string::npos);
-  EXPECT_NE(error_of(spec({{"x", a, ""}, {"y", bad, ""}})).find("sac.csv:2:1: y: expected a success rate in [0, 1] (got '1.5')"),
+  EXPECT_NE(error_of(spec({{"x", a, ""}, {"y", bad, ""}})).find("sac.csv:2:1: y: expected a success rate in [0, 1] (got 1.5)"),
             std::string::npos) << error_of(spec({{"x", a, ""}, {"y", bad, ""}}));
   EXPECT_NE(error_of(spec({{"x", a, ""}, {"y", two, ""}})).find("several methods (sac, sac-authors): name one"), std::string::npos);
   EXPECT_NE(error_of(spec({{"x", a, ""}, {"y", two, "ppo"}})).find("ppo.csv: y: cannot open file"), std::string::npos);

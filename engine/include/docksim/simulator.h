@@ -83,6 +83,7 @@ class Simulator {
 
   void use_coefficients(const CoefficientScale& scale);  // dyn_, Bullet's body mass, max_accel_
   double max_accel(const HydroModel& hydro) const;
+  BodyDynamics nominal_dynamics() const;  // the Model's (compile_model's body_dynamics)
 
   std::shared_ptr<const Model> model_;
   std::unique_ptr<PhysicsWorld> world_;

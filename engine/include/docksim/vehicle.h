@@ -44,7 +44,8 @@ struct DampingDef {
 struct CoefficientScale {
   double added_mass = 1.0;
   double damping = 1.0;
-  bool nominal() const { return added_mass == 1.0 && damping == 1.0; }
+  bool operator==(const CoefficientScale&) const = default;
+  bool nominal() const { return *this == CoefficientScale{}; }
 };
 
 struct VehicleDef {

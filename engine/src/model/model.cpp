@@ -30,17 +30,13 @@ BodyDynamics body_dynamics(const VehicleDef& vehicle, const SimDef& sim, const C
     if (!(f > 0.0) || !std::isfinite(f))
       throw std::invalid_argument(fmt::format("coefficient scale factors must be finite and > 0 (got added_mass {:g}, "
                                               "damping {:g})", scale.added_mass, scale.damping));
+  VehicleDef v = vehicle;  // (scaling by 1 is exact: the nominal case is the vehicle file's bit for bit)
+  v.added_mass *= scale.added_mass;
+  v.damping.linear *= scale.damping;
+  v.damping.forward_speed *= scale.damping;
+  v.damping.quadratic *= scale.damping;
   BodyDynamics d;
-  if (scale.nominal()) {
-    d.hydro = make_hydro_model(vehicle, sim.water_density, sim.gravity);
-  } else {
-    VehicleDef v = vehicle;
-    v.added_mass *= scale.added_mass;
-    v.damping.linear *= scale.damping;
-    v.damping.forward_speed *= scale.damping;
-    v.damping.quadratic *= scale.damping;
-    d.hydro = make_hydro_model(v, sim.water_density, sim.gravity);
-  }
+  d.hydro = make_hydro_model(v, sim.water_density, sim.gravity);
   // What Bullet believes the body weighs (seen by contacts only): surge mass including the
   // surge added mass, and the rotational inertia about the origin with its added inertia.
   const Mat6& M_RB = d.hydro.M_RB;

@@ -83,9 +83,7 @@ bool body_is_sane(const BodyState& b) {
 
 Simulator::Simulator(std::shared_ptr<const Model> model)
     : model_(std::move(model)), world_(std::make_unique<PhysicsWorld>(*model_)) {
-  dyn_.hydro = model_->hydro;
-  dyn_.bullet_mass = model_->bullet_mass;
-  dyn_.bullet_inertia = model_->bullet_inertia;
+  dyn_ = nominal_dynamics();
   max_accel_ = max_accel(dyn_.hydro);
   const HullDef& hull = model_->vehicle.hull;
   lever_ = hull.center_B.norm() + 0.5 * hull.length;
@@ -101,15 +99,13 @@ double Simulator::max_accel(const HydroModel& hydro) const {
   return thrust / std::min({M(0, 0), M(1, 1), M(2, 2)}) + 2.0 / model_->sim.control_step;
 }
 
+BodyDynamics Simulator::nominal_dynamics() const {
+  return {model_->hydro, model_->bullet_mass, model_->bullet_inertia};
+}
+
 void Simulator::use_coefficients(const CoefficientScale& scale) {
-  if (scale.added_mass == scale_.added_mass && scale.damping == scale_.damping) return;
-  if (scale.nominal()) {
-    dyn_.hydro = model_->hydro;
-    dyn_.bullet_mass = model_->bullet_mass;
-    dyn_.bullet_inertia = model_->bullet_inertia;
-  } else {
-    dyn_ = body_dynamics(model_->vehicle, model_->sim, scale);
-  }
+  if (scale == scale_) return;
+  dyn_ = scale.nominal() ? nominal_dynamics() : body_dynamics(model_->vehicle, model_->sim, scale);
   scale_ = scale;
   world_->set_body_mass(dyn_.bullet_mass, dyn_.bullet_inertia);
   max_accel_ = max_accel(dyn_.hydro);
