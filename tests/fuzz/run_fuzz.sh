@@ -16,7 +16,7 @@ fuzzer=$1 target=$2 work=$3
 shift 3
 case $target in
   scenario) seeds=("$root"/scenarios/*.yaml) ;;
-  vehicle)  seeds=("$root"/assets/vehicles/*.yaml "$root"/results/robustness/scenarios/deepleng-coeffs-plus20.yaml) ;;
+  vehicle)  seeds=("$root"/assets/vehicles/*.yaml "$here"/corpus/vehicle/*) ;;
   mesh)     seeds=("$here"/corpus/mesh/*) ;;
   actions)  seeds=("$root"/assets/actions/*.csv "$here"/corpus/actions/*) ;;
   npz)      seeds=("$here"/corpus/npz/*) ;;
