@@ -3,6 +3,7 @@
 // Counter "env_steps" = environment (control) steps per second, summed over environments.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <chrono>
 #include <string>
 
@@ -18,10 +19,12 @@ std::shared_ptr<const ScenarioDef> scenario(const char* name) {
       load_scenario(std::string(DOCKSIM_SOURCE_DIR) + "/scenarios/" + name + ".yaml"));
 }
 
+// With ->Threads(2): each thread steps its own environment (its own seeds), with no hand-over
+// between them — how far the machine itself scales two environment loops (env_steps summed).
 void BM_Env(benchmark::State& st, const char* name) {
   DockingEnv env(scenario(name));
-  Rng rng(1);
-  env.reset(0);
+  Rng rng(1 + static_cast<std::uint64_t>(st.thread_index()));
+  env.reset(static_cast<std::uint64_t>(st.thread_index()));
   std::vector<double> a(env.action_space().size());
   for (auto _ : st) {
     for (auto& x : a) x = uniform(rng, -1.0, 1.0);
@@ -43,6 +46,44 @@ void BM_VecEnv(benchmark::State& st, const char* name, int envs, int threads) {
   }
   st.counters["env_steps"] =
       benchmark::Counter(static_cast<double>(st.iterations()) * envs, benchmark::Counter::kIsRate);
+}
+
+// What a synchronous vector step can gain on 2 threads at best: the environments stepped one
+// after another on one thread, as VecEnv steps them, each step of each environment timed. A batch
+// waits for its slowest environment, and a step's cost varies (free water, contact). Counters,
+// for 2 ideal threads (no hand-over cost): sync_bound_2threads = sum / max(slowest step, half the
+// batch's sum), a bound on any schedule; list_schedule_2threads = sum / the finishing time of
+// VecEnv's own schedule (ThreadPool::run_dynamic: each environment in index order to whichever
+// thread is free first), the speedup that schedule would reach with free hand-overs.
+void BM_SyncBound(benchmark::State& st, const char* name, int envs) {
+  VecEnv vec(scenario(name), envs, 1);
+  Rng rng(1);
+  vec.reset(0);
+  std::vector<std::vector<double>> a(static_cast<std::size_t>(envs), std::vector<double>(vec.action_space().size()));
+  using Clock = std::chrono::steady_clock;
+  double sum = 0.0, bound = 0.0, listed = 0.0;
+  for (auto _ : st) {
+    double batch = 0.0, slowest = 0.0, free_at[2] = {0.0, 0.0};
+    for (int i = 0; i < envs; ++i) {
+      auto& ai = a[static_cast<std::size_t>(i)];
+      for (auto& x : ai) x = uniform(rng, -1.0, 1.0);
+      Env& env = vec.env(i);
+      const auto t0 = Clock::now();
+      const StepResult r = env.step(ai);
+      if (r.terminated || r.truncated) env.reset();
+      const double dt = std::chrono::duration<double>(Clock::now() - t0).count();
+      batch += dt;
+      slowest = std::max(slowest, dt);
+      free_at[free_at[1] < free_at[0] ? 1 : 0] += dt;
+    }
+    sum += batch;
+    bound += std::max(slowest, batch / 2.0);
+    listed += std::max(free_at[0], free_at[1]);
+  }
+  st.counters["env_steps"] =
+      benchmark::Counter(static_cast<double>(st.iterations()) * envs, benchmark::Counter::kIsRate);
+  st.counters["sync_bound_2threads"] = sum / bound;
+  st.counters["list_schedule_2threads"] = sum / listed;
 }
 
 // Free water: the paper-2d task with the station removed (nothing to collide with), random
@@ -107,6 +148,11 @@ BENCHMARK_CAPTURE(BM_DockingPhaseStep, paper2d, "paper-2d")->UseManualTime();
 BENCHMARK_CAPTURE(BM_DockingPhaseStep, pyramid3d, "pyramid-3d")->UseManualTime();
 BENCHMARK_CAPTURE(BM_Env, paper2d_1thread, "paper-2d")->UseRealTime();
 BENCHMARK_CAPTURE(BM_Env, pyramid3d_1thread, "pyramid-3d")->UseRealTime();
+BENCHMARK_CAPTURE(BM_Env, paper2d_free_2threads, "paper-2d")->Threads(2)->UseRealTime();
+BENCHMARK_CAPTURE(BM_SyncBound, paper2d_2envs, "paper-2d", 2)->UseRealTime();
+BENCHMARK_CAPTURE(BM_SyncBound, paper2d_8envs, "paper-2d", 8)->UseRealTime();
+BENCHMARK_CAPTURE(BM_SyncBound, paper2d_32envs, "paper-2d", 32)->UseRealTime();
+BENCHMARK_CAPTURE(BM_SyncBound, paper2d_64envs, "paper-2d", 64)->UseRealTime();
 BENCHMARK_CAPTURE(BM_VecEnv, paper2d_2envs_2threads, "paper-2d", 2, 2)->UseRealTime();
 BENCHMARK_CAPTURE(BM_VecEnv, pyramid3d_2envs_2threads, "pyramid-3d", 2, 2)->UseRealTime();
 BENCHMARK_CAPTURE(BM_VecEnv, paper2d_4envs_2threads, "paper-2d", 4, 2)->UseRealTime();

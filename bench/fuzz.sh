@@ -19,8 +19,8 @@ targets=("$@")
 [ ${#targets[@]} -eq 0 ] && targets=(scenario vehicle mesh actions npz sweep)
 build=$root/build-fuzz
 work=$build/fuzz-long
-cpu=$(grep -m1 'model name' /proc/cpuinfo | sed 's/.*: //; s/(R)//g; s/(TM)//g; s/ CPU//; s/@.*//; s/ *$//' | tr ' ' '-' | tr -s '-')
-out="$root/bench/results/$(nproc)core-${cpu:-unknown}"
+source "$root/bench/machine_name.sh"
+out="$root/bench/results/$machine"
 mkdir -p "$out" "$work"
 load=$(cut -d" " -f1-3 /proc/loadavg)
 

@@ -15,8 +15,8 @@ build=${1:-$root/build}
 steps=${2:-20480}
 reps=${3:-3}
 docksim=$build/tools/docksim
-cpu=$(grep -m1 'model name' /proc/cpuinfo | sed 's/.*: //; s/(R)//g; s/(TM)//g; s/ CPU//; s/@.*//; s/ *$//' | tr ' ' '-' | tr -s '-')
-out="$root/bench/results/$(nproc)core-${cpu:-unknown}"
+source "$root/bench/machine_name.sh"
+out="$root/bench/results/$machine"
 mkdir -p "$out"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT

@@ -6,8 +6,7 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$root/build}
-cpu=$(grep -m1 'model name' /proc/cpuinfo | sed 's/.*: //; s/(R)//g; s/(TM)//g; s/ CPU//; s/@.*//; s/ *$//' | tr ' ' '-' | tr -s '-')
-machine="$(nproc)core-${cpu:-unknown}"
+source "$root/bench/machine_name.sh"
 out="$root/bench/results/$machine"
 mkdir -p "$out"
 {

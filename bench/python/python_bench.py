@@ -10,6 +10,9 @@
 
 Blocks alternate (C++, Python, C++, ...) and the median block is kept, so background load hits
 both sides alike; on a loaded machine the thread speedup cannot reach 2 (it needs a free core).
+A synchronous batch waits for its slowest environment, so few environments cannot reach 2 on an
+idle machine either: bench/env_bench.cpp's BM_SyncBound measures that ceiling (sync_bound_2threads)
+and BM_Env/paper2d_free_2threads what two unsynchronised loops reach.
 
     PYTHONPATH=build/python /usr/bin/python3 bench/python/python_bench.py [--out FILE.csv]
 
@@ -78,7 +81,7 @@ def main() -> int:
     p.add_argument("--scenario", default="paper-2d")
     p.add_argument("--steps", type=int, default=3000, help="environment steps per block")
     p.add_argument("--blocks", type=int, default=7)
-    p.add_argument("--envs", type=int, nargs="+", default=[2, 8, 16, 32], help="vector sizes to measure")
+    p.add_argument("--envs", type=int, nargs="+", default=[2, 8, 32, 64, 128, 256], help="vector sizes to measure")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--out", type=Path, help="CSV file to write")
     args = p.parse_args()
