@@ -9,6 +9,8 @@
 //   4. critics      L = ½ mean (Q1(s, a) - y)² + ½ mean (Q2(s, a) - y)²
 //   5. actor        L = mean (α log π(ã|s) - min(Q1, Q2)(s, ã)), the same ε as in 1, updated critics
 //   6. targets      θ' ← τ θ + (1 - τ) θ'  every target_update_interval updates
+// update() computes 3 before 1-2 (the same values: 3 uses α before its step and no policy
+// gradient), so the actor step 5 reuses 1's forward pass on s instead of running it again.
 // The deterministic policy (evaluation, policy files) is a = tanh(μ(s)).
 #include "docksim/agents/sac.h"
 
@@ -96,19 +98,12 @@ void SacAgent::update() {
   norm_.normalize(batch_.next_obs, next_n_);
   const nn::Index B = c_.batch_size;
 
-  // ---- 1-2. current policy on s; the temperature step uses α before it moves ---------------
+  // The noise of the current policy on s is drawn first, then the target's on s' (the order
+  // of the random draws of steps 1 and 3). The target is computed before the policy's pass on s,
+  // so that pass is still the policy's last when the actor step (5) uses it: it runs once.
   eps_.resize(A_, B);
   nn::fill_standard_normal<float>(eps_, rng_);
-  policy_.forward(obs_n_, eps_);
-  const double alpha = std::exp(static_cast<double>(log_alpha_(0)));
-  double alpha_loss = 0.0;
-  const double entropy = -policy_.log_prob().cast<double>().mean();
-  if (c_.auto_entropy) {
-    double dlog_alpha = 0.0;
-    alpha_loss = nn::sac_temperature_loss<float>(log_alpha_(0), policy_.log_prob(), target_entropy_, dlog_alpha);
-    log_alpha_grad_(0) = static_cast<float>(dlog_alpha);
-    alpha_opt_.step();
-  }
+  const double alpha = std::exp(static_cast<double>(log_alpha_(0)));  // α before this update's step
 
   // ---- 3. soft TD target from the target critics ------------------------------------------
   policy_.forward_sample(next_n_, rng_);
@@ -124,6 +119,17 @@ void SacAgent::update() {
     y_(j) = static_cast<float>(batch_.rewards(j) + discount * (1.0 - batch_.dones(j)) * soft_q);
   }
 
+  // ---- 1-2. current policy on s; the temperature step (α moves after the target used it) ----
+  policy_.forward(obs_n_, eps_);
+  double alpha_loss = 0.0;
+  const double entropy = -policy_.log_prob().cast<double>().mean();
+  if (c_.auto_entropy) {
+    double dlog_alpha = 0.0;
+    alpha_loss = nn::sac_temperature_loss<float>(log_alpha_(0), policy_.log_prob(), target_entropy_, dlog_alpha);
+    log_alpha_grad_(0) = static_cast<float>(dlog_alpha);
+    alpha_opt_.step();
+  }
+
   // ---- 4. critics (SB3: 0.5 × the sum of the two MSEs) ------------------------------------
   double loss1 = 0, loss2 = 0;
   both([&] { loss1 = nn::critic_loss<float>(q1_, obs_n_, batch_.actions, y_, 0.5); },
@@ -132,8 +138,8 @@ void SacAgent::update() {
   const double q_mean = q1_.q().cast<double>().mean();
   critic_opt_.step();
 
-  // ---- 5. actor through the updated critics, same noise as step 1 --------------------------
-  const double actor_loss = nn::sac_actor_loss<float>(policy_, q1_, q2_, obs_n_, eps_, alpha);
+  // ---- 5. actor through the updated critics: step 1's pass on s (same noise, same policy) ---
+  const double actor_loss = nn::sac_actor_loss_after_forward<float>(policy_, q1_, q2_, obs_n_, alpha);
   actor_opt_.step();
 
   // ---- 6. target critics ------------------------------------------------------------------

@@ -47,6 +47,12 @@ template <typename T>
 double sac_actor_loss(BasicTanhGaussianPolicy<T>& policy, BasicQCritic<T>& q1,
                       BasicQCritic<T>& q2, MatIn<T> obs, MatIn<T> eps, double alpha) {
   policy.forward(obs, eps);
+  return sac_actor_loss_after_forward(policy, q1, q2, obs, alpha);
+}
+
+template <typename T>
+double sac_actor_loss_after_forward(BasicTanhGaussianPolicy<T>& policy, BasicQCritic<T>& q1,
+                                    BasicQCritic<T>& q2, MatIn<T> obs, double alpha) {
   const auto a = policy.action();
   const auto logp = policy.log_prob();
   const auto Q1 = q1.forward(obs, a);
@@ -173,6 +179,8 @@ double value_net_loss(BasicMlp<T>& value_net, MatIn<T> obs, RowIn<T> returns, Ro
   template double td3_actor_loss<T>(BasicMlp<T>&, BasicQCritic<T>&, MatIn<T>);                   \
   template double sac_actor_loss<T>(BasicTanhGaussianPolicy<T>&, BasicQCritic<T>&,               \
                                     BasicQCritic<T>&, MatIn<T>, MatIn<T>, double);               \
+  template double sac_actor_loss_after_forward<T>(BasicTanhGaussianPolicy<T>&, BasicQCritic<T>&, \
+                                                  BasicQCritic<T>&, MatIn<T>, double);           \
   template double sac_temperature_loss<T>(double, RowIn<T>, double, double&);                    \
   template double ppo_clip_loss<T>(RowIn<T>, RowIn<T>, RowIn<T>, double, RowOut<T>,              \
                                    PpoClipStats*);                                               \

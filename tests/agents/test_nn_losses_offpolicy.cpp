@@ -157,6 +157,19 @@ TEST(NnSacLosses, ActorLossReparameterisedThroughTheMinimumCritic) {
   EXPECT_TRUE((S.q2.net().grads().array() == 3.0).all());
 }
 
+// SAC's update runs the policy on s once, for the temperature step, and the actor step reuses
+// that pass: the loss and every gradient must be the ones of a fresh pass, bit for bit.
+TEST(NnSacLosses, ActorLossAfterTheForwardPassEqualsAFreshPass) {
+  SacSetup fresh, reused;
+  const double L1 = sac_actor_loss<double>(fresh.pi, fresh.q1, fresh.q2, fresh.s, fresh.eps, 0.3);
+  reused.pi.forward(reused.s, reused.eps);
+  const double L2 = sac_actor_loss_after_forward<double>(reused.pi, reused.q1, reused.q2, reused.s, 0.3);
+  EXPECT_EQ(L1, L2);
+  EXPECT_TRUE((fresh.pi.trunk().grads().array() == reused.pi.trunk().grads().array()).all());
+  EXPECT_TRUE((fresh.pi.log_prob().array() == reused.pi.log_prob().array()).all());
+  EXPECT_NE(fresh.pi.trunk().grads().norm(), 0.0);
+}
+
 TEST(NnSacLosses, ActorLossIncludingAClampedLogStdHead) {
   SacSetup S;
   S.pi.trunk().layer(2).b()(kAct) = 4.0;  // raw log σ of action 0 clamped at 2 for all samples

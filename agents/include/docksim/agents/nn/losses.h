@@ -41,6 +41,11 @@ double td3_actor_loss(BasicMlp<T>& actor, BasicQCritic<T>& critic, MatIn<T> obs)
 template <typename T>
 double sac_actor_loss(BasicTanhGaussianPolicy<T>& policy, BasicQCritic<T>& q1,
                       BasicQCritic<T>& q2, MatIn<T> obs, MatIn<T> eps, double alpha);
+// The same, when the policy's last call was policy.forward(obs, eps) with the same obs and noise
+// (SAC's update reuses the forward pass of its temperature step: bit-identical, one pass fewer).
+template <typename T>
+double sac_actor_loss_after_forward(BasicTanhGaussianPolicy<T>& policy, BasicQCritic<T>& q1,
+                                    BasicQCritic<T>& q2, MatIn<T> obs, double alpha);
 
 // ---- SAC temperature ----------------------------------------------------------------------
 // L = -mean_j log α · (log π_j + target_entropy)  (SB3; target_entropy = -dim(A) by default).
