@@ -92,6 +92,7 @@ def controllers(task):
         # TD3 with 3-step targets and shaping on pyramid-3d (sweeps/agents-td3-pyramid-3d-nstep.yaml).
         for seed, p in finished_seeds("td3-pyramid-3d-nstep3", "td3"):
             ctrl.append((f"td3-pyramid-3d-nstep3-{seed}", f"TD3 shaped, 2e5 steps, 3-step targets ({seed}, policy_best)", p))
+        ctrl += authors_offpolicy("authors-offpolicy-3d")
         return ctrl
     # Policies trained with domain randomisation of the current (scenarios/paper-2d-current-dr.yaml),
     # each run's policy_best.npz (the same selection rule as the shipped policies).
@@ -108,7 +109,14 @@ def controllers(task):
                                ("sac-shaped-2e5-nstep3", "sac", "SAC shaped, 2e5 steps, 3-step targets")):
         for seed, p in finished_seeds(sweep, algo):
             ctrl.append((f"{sweep}-{seed}", f"{label} ({seed}, policy_best)", p))
-    return ctrl
+    return ctrl + authors_offpolicy("authors-offpolicy")
+
+
+def authors_offpolicy(sweep):
+    """TD3 and SAC with the paper authors' settings (configs/authors-{td3,sac}.yaml, the unshaped
+    reward; sweeps/agents-authors-offpolicy*.yaml), each finished seed's policy_best.npz."""
+    return [(f"{sweep}-{algo}-{seed}", f"{algo.upper()}, the authors' settings, 2e5 steps ({seed}, policy_best)", p)
+            for algo in ("td3", "sac") for seed, p in finished_seeds(sweep, algo)]
 
 
 def out_dir(task, cond, name):
