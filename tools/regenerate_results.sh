@@ -4,6 +4,7 @@
 #   - each sweep's aggregate (`docksim sweep SWEEP --aggregate`: results.md, aggregate.json,
 #     figures/) for every sweep whose aggregate/ is committed;
 #   - the comparisons of methods across sweeps (docksim compare -> results/agents/compare-*);
+#   - the experiment at a glance, every sweep's cells (tools/experiment_matrix.py -> results/agents/matrix.md);
 #   - the paper-experiment tables (tools/results_tables.py) into results/paper-experiment/tables.md;
 #   - the robustness table from its eval JSON (tools/robustness.py --table-only);
 #   - the second-side check of every success flag (tools/check_final_noses.py: exit 1 if a flag's
@@ -32,6 +33,8 @@ if [ -f results/agents/td3-pyramid-3d-nstep3/aggregate/scores/td3.csv ]; then
   "$bin" compare PPO=results/agents/ppo "TD3 3-step=results/agents/td3-pyramid-3d-nstep3" \
     --task pyramid-3d-shaped=pyramid-3d --out results/agents/compare-3d --force > /dev/null
 fi
+echo "== tools/experiment_matrix.py -> results/agents/matrix.md"
+/usr/bin/python3 tools/experiment_matrix.py > results/agents/matrix.md
 echo "== tools/results_tables.py -> results/paper-experiment/tables.md"
 /usr/bin/python3 tools/results_tables.py > results/paper-experiment/tables.md
 echo "== tools/robustness.py --table-only -> results/robustness/robustness.md"
