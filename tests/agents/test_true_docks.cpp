@@ -73,7 +73,7 @@ TEST(TrueDocks, TheOldTd3PolicyNoLongerDocksBesideTheTube) {
 }
 
 TEST(TrueDocks, TheShippedPoliciesDockInTheBore) {
-  for (const std::string policy : {"paper-2d-ppo.npz", "paper-2d-td3.npz"}) {  // td3: the README's main job
+  for (const std::string policy : {"paper-2d-ppo.npz", "paper-2d-td3.npz", "paper-2d-sac.npz"}) {  // td3: the README's main job
     TempDir dir("shipped");
     const RunCheck c = run_and_check(kSource + "/scenarios/paper-2d.yaml --controller " + kSource +
                                          "/assets/policies/" + policy + " --episodes 20 --seed 2000",
