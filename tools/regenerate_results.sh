@@ -23,10 +23,12 @@ for sweep in sweeps/*.yaml; do
   fi
 done
 # Methods of different sweeps compared (docksim compare: IQM, probability of improvement, profiles).
-# TD3's cells ran on the *-shaped scenarios: the same starts and success test, another reward.
+# TD3's docksim cells ran on the *-shaped scenarios: the same starts and success test, another
+# reward; the authors'-settings cells (TD3, SAC) on paper-2d itself.
 echo "== docksim compare -> results/agents/compare-2d"
 "$bin" compare PPO=results/agents/ppo "TD3 one-step=results/agents/td3-shaped-2e5" \
-  "TD3 3-step=results/agents/td3-shaped-2e5-nstep3" --task paper-2d-shaped=paper-2d \
+  "TD3 3-step=results/agents/td3-shaped-2e5-nstep3" "TD3 authors=results/agents/authors-offpolicy:td3" \
+  "SAC authors=results/agents/authors-offpolicy:sac" --task paper-2d-shaped=paper-2d \
   --out results/agents/compare-2d --force > /dev/null
 if [ -f results/agents/td3-pyramid-3d-nstep3/aggregate/scores/td3.csv ]; then
   echo "== docksim compare -> results/agents/compare-3d"
