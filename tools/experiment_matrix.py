@@ -26,35 +26,41 @@ def interval(est):
     return f"{pct(est['point'])} [{100.0 * est['low']:.1f}, {100.0 * est['high']:.1f}]"
 
 
-def from_aggregate(sweep_file, out, agg):
+def seeds_note(seeds):
+    """" (seeds 0, 2, 5)" when the finished seeds are not simply 0..n-1, else ""."""
+    return "" if seeds == list(range(len(seeds))) else f" (seeds {', '.join(map(str, seeds))})"
+
+
+def from_aggregate(sweep_file, agg):
     steps = agg.get("train_steps")
+    total = agg["cells"]["total"] // max(1, len(agg["methods"]) * len(agg["tasks"]))
     for task, methods in sorted(agg["per_task"].items()):
         for method, m in sorted(methods.items()):
-            seeds = agg["matrix_seeds"].get(method, [])
             docked = m["docked"]
-            total = agg["cells"]["total"] // max(1, len(agg["methods"]) * len(agg["tasks"]))
             steps_iqm = m.get("iqm_steps_to_goal", {}).get("point")
             yield (sweep_file, task, method, steps, f"{len(docked)}/{total}",
-                   ", ".join(f"{d}" for d in docked) + (f" (seeds {seeds[0]}–{seeds[-1]})" if seeds and seeds != list(range(len(seeds))) else ""),
+                   ", ".join(map(str, docked)) + seeds_note(agg["matrix_seeds"].get(method, [])),
                    interval(m["iqm_success_rate"]), "" if steps_iqm is None else f"{steps_iqm:.1f}")
 
 
 def from_cells(sweep_file, out, spec):
-    """Finished cells of a sweep without an aggregate: <out>/<task>/<algo>/<config>/seed_S/eval_full_best.json."""
+    """Finished cells of a sweep without an aggregate: <out>/<task>/<algo>/<config>/seed_S/eval_full_best.json.
+    Methods are named as the aggregate names them: the algorithm, plus -<config> when the sweep has
+    more than one config set."""
+    several = len(spec.get("configs") or {}) > 1
     rows = {}
     for path in glob.glob(os.path.join(out, "*", "*", "*", "seed_*", "eval_full_best.json")):
         parts = path.split(os.sep)
         task, algo, config, seed = parts[-5], parts[-4], parts[-3], int(parts[-2].split("_")[1])
         with open(path) as f:
             run = json.load(f)["runs"][0]
-        rows.setdefault((task, f"{algo}-{config}"), {})[seed] = int(run["docked"])
+        rows.setdefault((task, f"{algo}-{config}" if several else algo), {})[seed] = int(run["docked"])
     total = int(spec.get("seeds", 0))
     steps = spec.get("train", {}).get("steps")
     for (task, method), by_seed in sorted(rows.items()):
         seeds = sorted(by_seed)
         yield (sweep_file, task, method, steps, f"{len(seeds)}/{total}",
-               ", ".join(str(by_seed[s]) for s in seeds) + (f" (seeds {', '.join(map(str, seeds))})" if seeds != list(range(len(seeds))) else ""),
-               "no aggregate yet", "")
+               ", ".join(str(by_seed[s]) for s in seeds) + seeds_note(seeds), "no aggregate yet", "")
 
 
 def steps_text(steps):
@@ -83,7 +89,7 @@ def main():
         agg_path = os.path.join(out, "aggregate", "aggregate.json")
         if os.path.exists(agg_path):
             with open(agg_path) as f:
-                rows = list(from_aggregate(rel, out, json.load(f)))
+                rows = list(from_aggregate(rel, json.load(f)))
         else:
             rows = list(from_cells(rel, out, spec))
         if not rows:
