@@ -33,7 +33,7 @@ echo "== docksim compare -> results/agents/compare-2d"
 if [ -f results/agents/td3-pyramid-3d-nstep3/aggregate/scores/td3.csv ]; then
   echo "== docksim compare -> results/agents/compare-3d"
   "$bin" compare PPO=results/agents/ppo "TD3 3-step=results/agents/td3-pyramid-3d-nstep3" \
-    --task pyramid-3d-shaped=pyramid-3d --out results/agents/compare-3d --force > /dev/null
+    "SAC authors=results/agents/authors-offpolicy-3d" --task pyramid-3d-shaped=pyramid-3d --out results/agents/compare-3d --force > /dev/null
 fi
 echo "== tools/experiment_matrix.py -> results/agents/matrix.md"
 /usr/bin/python3 tools/experiment_matrix.py > results/agents/matrix.md

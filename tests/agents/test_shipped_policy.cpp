@@ -64,7 +64,8 @@ INSTANTIATE_TEST_SUITE_P(
                       Shipped{"paper-2d-td3.npz", "paper-2d-shaped.yaml", "td3", 95, 35.0},
                       Shipped{"paper-2d-sac.npz", "paper-2d.yaml", "sac", 95, 35.0},
                       Shipped{"pyramid-3d-ppo.npz", "pyramid-3d.yaml", "ppo", 90, 70.0},
-                      Shipped{"pyramid-3d-td3.npz", "pyramid-3d-shaped.yaml", "td3", 90, 35.0}),
+                      Shipped{"pyramid-3d-td3.npz", "pyramid-3d-shaped.yaml", "td3", 90, 35.0},
+                      Shipped{"pyramid-3d-sac.npz", "pyramid-3d.yaml", "sac", 90, 45.0}),
     [](const ::testing::TestParamInfo<Shipped>& i) {
       std::string n = i.param.policy;
       n = n.substr(0, n.find('.'));

@@ -82,6 +82,16 @@ TEST(TrueDocks, TheShippedPoliciesDockInTheBore) {
   }
 }
 
+TEST(TrueDocks, TheShipped6DofPoliciesDockInTheBore) {
+  for (const std::string policy : {"pyramid-3d-ppo.npz", "pyramid-3d-td3.npz", "pyramid-3d-sac.npz"}) {
+    TempDir dir("shipped3d");
+    const RunCheck c = run_and_check(kSource + "/scenarios/pyramid-3d.yaml --controller " + kSource +
+                                         "/assets/policies/" + policy + " --episodes 20 --seed 2000",
+                                     dir, true);
+    EXPECT_GE(c.docked, 18) << policy;
+  }
+}
+
 TEST(TrueDocks, TheBaselineDocksInTheBoreIn6Dof) {
   TempDir dir("six");
   const RunCheck c = run_and_check(kSource + "/scenarios/pyramid-3d.yaml --episodes 10 --seed 5", dir, true);
