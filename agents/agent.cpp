@@ -24,6 +24,7 @@ void Agent::set_data_parallel(DataParallel*) {
 }
 
 void Agent::both(const std::function<void()>& a, const std::function<void()>& b) {
+  const nn::SplitScope no_split(nullptr);
   if (!pool_ || pool_->size() < 2) {
     a();
     b();

@@ -93,6 +93,7 @@ void SacAgent::observe(const StepBatch& s) {
 }
 
 void SacAgent::update() {
+  const nn::SplitScope split(halves());  // the large products in two halves on the pool (nn/split.h)
   replay_.sample(c_.batch_size, rng_, batch_);
   norm_.normalize(batch_.obs, obs_n_);
   norm_.normalize(batch_.next_obs, next_n_);

@@ -87,6 +87,7 @@ void Td3Agent::observe(const StepBatch& s) {
 }
 
 void Td3Agent::update() {
+  const nn::SplitScope split(halves());  // the large products in two halves on the pool (nn/split.h)
   // ---- a minibatch, normalised with the current statistics -------------------------------
   replay_.sample(c_.batch_size, rng_, batch_);
   norm_.normalize(batch_.obs, obs_n_);

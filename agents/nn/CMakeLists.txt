@@ -14,6 +14,7 @@ add_library(docksim_nn
   polyak.cpp
   random.cpp
   serialize.cpp
+  split.cpp
   tanh_gaussian_policy.cpp
   tensor.cpp
 )

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "docksim/agents/nn/split.h"
+
 namespace docksim::nn {
 
 template <typename T>
@@ -23,14 +25,23 @@ void BasicAdam<T>::step() {
   const T step_size = static_cast<T>(def_.lr / bc1);
   const T inv_sqrt_bc2 = static_cast<T>(1.0 / std::sqrt(bc2));
   const T eps = static_cast<T>(def_.eps);
+  // Elementwise, so a block's two halves (split_runner(), split.h) give the same values.
+  const auto update = [&](size_t i, Index start, Index n) {
+    auto p = VecMap<T>(blocks_[i].value, blocks_[i].size).segment(start, n).array();
+    auto g = ConstVecMap<T>(blocks_[i].grad, blocks_[i].size).segment(start, n).array();
+    auto m = m_[i].segment(start, n).array();
+    auto v = v_[i].segment(start, n).array();
+    m = b1 * m + (T(1) - b1) * g;
+    v = b2 * v + (T(1) - b2) * g.square();
+    p -= step_size * m / (v.sqrt() * inv_sqrt_bc2 + eps);
+  };
+  TwoWay* runner = split_runner();
   for (size_t i = 0; i < blocks_.size(); ++i) {
-    VecMap<T> p(blocks_[i].value, blocks_[i].size);
-    ConstVecMap<T> g(blocks_[i].grad, blocks_[i].size);
-    auto m = m_[i].array();
-    auto v = v_[i].array();
-    m = b1 * m + (T(1) - b1) * g.array();
-    v = b2 * v + (T(1) - b2) * g.array().square();
-    p.array() -= step_size * m / (v.sqrt() * inv_sqrt_bc2 + eps);
+    const Index n = blocks_[i].size;
+    if (const Index h = runner ? split_point(n, 4.0 * double(n)) : 0)
+      run_halves(*runner, [&](int half) { half == 0 ? update(i, 0, h) : update(i, h, n - h); });
+    else
+      update(i, 0, n);
   }
 }
 

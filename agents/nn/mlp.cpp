@@ -1,5 +1,7 @@
 #include "docksim/agents/nn/mlp.h"
 
+#include "docksim/agents/nn/split.h"
+
 namespace docksim::nn {
 
 template <typename T>
@@ -135,14 +137,25 @@ ConstMatMap<T> BasicMlp<T>::backward_from_output_grad(bool want_input_grad, bool
     const auto i = static_cast<size_t>(l);
     ConstMatMap<T> x(a_[i].data(), sizes_[i], B);
     ConstMatMap<T> d(delta_[i].data(), sizes_[i + 1], B);
-    if (want_param_grads) layers_[i].backward_params(x, d);
-    if (l > 0) {
-      MatMap<T> d_prev(delta_[i - 1].data(), sizes_[i], B);
-      layers_[i].backward_input(d, d_prev);
-      activation_backward<T>(activation(l - 1), x, d_prev);
-    } else if (want_input_grad) {
-      MatMap<T> dx(dx_.data(), sizes_[0], B);
-      layers_[0].backward_input(d, dx);
+    const auto pass_down = [&] {  // dL/dx of this layer's input
+      if (l > 0) {
+        MatMap<T> d_prev(delta_[i - 1].data(), sizes_[i], B);
+        layers_[i].backward_input(d, d_prev);
+        activation_backward<T>(activation(l - 1), x, d_prev);
+      } else if (want_input_grad) {
+        MatMap<T> dx(dx_.data(), sizes_[0], B);
+        layers_[0].backward_input(d, dx);
+      }
+    };
+    // dW, db and dL/dx need only d and x: with a second thread (split.h) they run side by side,
+    // each whole — the same products, the same bits.
+    TwoWay* runner = split_runner();
+    const double work = double(sizes_[i]) * double(sizes_[i + 1]) * double(B);
+    if (want_param_grads && (l > 0 || want_input_grad) && runner && split_point(B, work) > 0) {
+      run_halves(*runner, [&](int h) { h == 0 ? layers_[i].backward_params(x, d) : pass_down(); });
+    } else {
+      if (want_param_grads) layers_[i].backward_params(x, d);
+      pass_down();
     }
   }
   if (!want_input_grad) return {dx_.data(), 0, 0};

@@ -9,6 +9,7 @@ add_executable(docksim_nn_tests
   test_nn_losses_ppo.cpp
   test_nn_optim.cpp
   test_nn_serialize.cpp
+  test_nn_split.cpp
 )
 target_link_libraries(docksim_nn_tests PRIVATE docksim_nn GTest::gtest_main)
 gtest_discover_tests(docksim_nn_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)

@@ -93,6 +93,45 @@ TEST(RlThreads, OneAndTwoThreadsTrainTheSameRun) {
     expect_same_runs(a.str(), b.str());
   }
 }
+// At the paper's network ([400, 300, 200, 100]) and batch sizes the large products also split
+// across the two threads (nn/split.h, beside the twin critics): twenty updates of TD3 (batch 100
+// and 256) and SAC (256) leave every network, optimiser moment and buffer with the same bytes as
+// on one thread.
+template <class Agent, class Config>
+std::vector<std::uint8_t> after_updates(Config c, int threads) {
+  c.learning_starts = 300;
+  Agent agent(c, 9, 3, 11);
+  ThreadPool pool(threads);
+  agent.set_thread_pool(&pool);
+  nn::Rng rng(5);
+  nn::Matrix obs(9, 1), act(3, 1), next(9, 1);
+  std::vector<double> r(1);
+  std::vector<std::uint8_t> term(1, 0), trunc(1, 0);
+  for (int k = 0; k < 320; ++k) {  // 300 stored, then one update per step
+    nn::fill_uniform<float>(obs, rng, -5, 5);
+    nn::fill_uniform<float>(act, rng, -1, 1);
+    nn::fill_uniform<float>(next, rng, -5, 5);
+    r[0] = nn::uniform(rng, -300, 0);
+    term[0] = k % 50 == 49;
+    agent.normalizer().update(next);
+    agent.observe({obs, act, r, term, trunc, next, next});
+  }
+  Archive ar;
+  agent.save(ar);
+  return ar.to_bytes();
+}
+
+TEST(RlThreads, PaperSizedUpdatesGiveTheSameBytesOnTwoThreads) {
+  for (const std::int64_t batch : {100, 256}) {
+    Td3Config t;
+    t.batch_size = batch;
+    t.policy_delay = 1;  // an actor step every update
+    EXPECT_EQ((after_updates<Td3Agent>(t, 1)), (after_updates<Td3Agent>(t, 2))) << "TD3, batch " << batch;
+  }
+  SacConfig c;
+  EXPECT_EQ((after_updates<SacAgent>(c, 1)), (after_updates<SacAgent>(c, 2))) << "SAC";
+}
+
 TEST(RlResume, Td3ResumedTwiceWithoutEvaluationsInBetweenIsBitIdentical) {
   // The second checkpoint comes after a resume that wrote no evaluation row: the recorded log
   // lengths must still be the files' lengths.

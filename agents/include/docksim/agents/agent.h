@@ -15,6 +15,7 @@
 #include "docksim/agents/data_parallel.h"
 #include "docksim/thread_pool.h"
 #include "docksim/agents/nn/mlp.h"
+#include "docksim/agents/nn/split.h"
 #include "docksim/agents/obs_normalizer.h"
 #include "docksim/agents/policy_file.h"
 
@@ -37,9 +38,12 @@ class Agent {
   virtual std::string algorithm() const = 0;
   virtual int num_envs() const { return 1; }
   ObsNormalizer& normalizer() { return norm_; }
-  // Threads for work that splits exactly in two (the twin critics); null: one thread. The
-  // results do not depend on it.
-  void set_thread_pool(ThreadPool* pool) { pool_ = pool; }
+  // Threads for work that splits exactly in two (the twin critics, the halves of the large
+  // products: nn/split.h); null: one thread. The results do not depend on it.
+  void set_thread_pool(ThreadPool* pool) {
+    pool_ = pool;
+    halves_.pool = pool;
+  }
   // Data-parallel training over the ranks of `dp` (data_parallel.h; PPO only: the others throw
   // std::invalid_argument). Called once, before training or load().
   virtual void set_data_parallel(DataParallel* dp);
@@ -68,10 +72,18 @@ class Agent {
   // The policy-file view of a network whose parameters are `net` (tensors renamed "policy.").
   PolicyFile policy_from(nn::Mlp& net, int take, const std::string& squash) const;
   // a() and b() side by side on the pool (they must share no state), else one after the other.
+  // Inside them the products do not split again.
   void both(const std::function<void()>& a, const std::function<void()>& b);
+  // The pool as the nn core's two-way runner (give it to an nn::SplitScope around an update),
+  // or null without a second thread.
+  nn::TwoWay* halves() { return pool_ && pool_->size() >= 2 ? &halves_ : nullptr; }
 
   ObsNormalizer norm_;
   ThreadPool* pool_ = nullptr;
+  struct PoolHalves : nn::TwoWay {
+    ThreadPool* pool = nullptr;
+    void run(const std::function<void(int)>& half) override { pool->run(2, half); }
+  } halves_;
   std::vector<double> loss_sum_, last_losses_;
   std::int64_t loss_count_ = 0;
 };
