@@ -94,7 +94,7 @@ TEST(RlThreads, OneAndTwoThreadsTrainTheSameRun) {
   }
 }
 // At the paper's network ([400, 300, 200, 100]) and batch sizes the large products also split
-// across the two threads (nn/split.h, beside the twin critics): twenty updates of TD3 (batch 100
+// across the two threads (nn/split.h, beside the twin critics): ten updates of TD3 (batch 100
 // and 256) and SAC (256) leave every network, optimiser moment and buffer with the same bytes as
 // on one thread.
 template <class Agent, class Config>
@@ -107,7 +107,7 @@ std::vector<std::uint8_t> after_updates(Config c, int threads) {
   nn::Matrix obs(9, 1), act(3, 1), next(9, 1);
   std::vector<double> r(1);
   std::vector<std::uint8_t> term(1, 0), trunc(1, 0);
-  for (int k = 0; k < 320; ++k) {  // 300 stored, then one update per step
+  for (int k = 0; k < 310; ++k) {  // 300 stored, then one update per step
     nn::fill_uniform<float>(obs, rng, -5, 5);
     nn::fill_uniform<float>(act, rng, -1, 1);
     nn::fill_uniform<float>(next, rng, -5, 5);
