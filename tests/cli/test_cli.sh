@@ -142,16 +142,31 @@ check "bad capture volumes write nothing" $?
 # --- stopped by SIGTERM: exit 128 + 15, no temporaries left, an earlier run untouched. (SIGINT is
 # handled the same way; a script's `timeout -s INT` cannot show it: a non-interactive shell may
 # start commands with SIGINT ignored, and an ignored signal is kept ignored.)
+# The signal is sent once the run has written into its staging directory (not after a fixed time:
+# on a loaded machine a run may not have started writing by then).
+# term_when_writing PATTERN CMD...: runs CMD, sends SIGTERM once a path matching PATTERN exists
+# (at most 60 s), returns CMD's exit status.
+term_when_writing() {
+  local pattern=$1; shift
+  "$@" & local pid=$!
+  for _ in $(seq 600); do
+    compgen -G "$pattern" > /dev/null && break
+    sleep 0.1
+  done
+  sleep 0.2
+  kill -TERM $pid 2> /dev/null
+  wait $pid
+}
 mkdir -p "$tmp/stop"
-timeout --preserve-status -s TERM 1.5 "$bin" run "$root/scenarios/paper-2d.yaml" --episodes 5000 --out "$tmp/stop/run" \
+term_when_writing "$tmp/stop/*/episodes/*" "$bin" run "$root/scenarios/paper-2d.yaml" --episodes 5000 --out "$tmp/stop/run" \
   > /dev/null 2> "$tmp/stop_err.txt"
 rc=$?
 [ $rc -eq 143 ] && grep -q "stopped by SIGTERM: removed 1 temporaries" "$tmp/stop_err.txt" && [ -z "$(ls -A "$tmp/stop")" ]
 check "run stopped by SIGTERM: exit 143, its staging directory removed, nothing else written" $?
 "$bin" run "$root/scenarios/paper-2d.yaml" --episodes 1 --out "$tmp/stop/kept" > /dev/null 2>&1
 cp "$tmp/stop/kept/summary.json" "$tmp/stop/summary_before.json"
-timeout --preserve-status -s TERM 1.5 "$bin" run "$root/scenarios/paper-2d.yaml" --episodes 5000 --out "$tmp/stop/kept" \
-  --force > /dev/null 2>&1
+term_when_writing "$tmp/stop/kept*.tmp*/episodes/*" "$bin" run "$root/scenarios/paper-2d.yaml" --episodes 5000 \
+  --out "$tmp/stop/kept" --force > /dev/null 2>&1
 rc=$?
 [ $rc -eq 143 ] && cmp -s "$tmp/stop/kept/summary.json" "$tmp/stop/summary_before.json" \
   && [ -z "$(find "$tmp/stop" -name '*.tmp.*')" ] && [ "$(ls "$tmp/stop/kept/episodes" | wc -l)" -eq 1 ]
