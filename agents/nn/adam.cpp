@@ -25,23 +25,17 @@ void BasicAdam<T>::step() {
   const T step_size = static_cast<T>(def_.lr / bc1);
   const T inv_sqrt_bc2 = static_cast<T>(1.0 / std::sqrt(bc2));
   const T eps = static_cast<T>(def_.eps);
-  // Elementwise, so a block's two halves (split_runner(), split.h) give the same values.
-  const auto update = [&](size_t i, Index start, Index n) {
-    auto p = VecMap<T>(blocks_[i].value, blocks_[i].size).segment(start, n).array();
-    auto g = ConstVecMap<T>(blocks_[i].grad, blocks_[i].size).segment(start, n).array();
-    auto m = m_[i].segment(start, n).array();
-    auto v = v_[i].segment(start, n).array();
-    m = b1 * m + (T(1) - b1) * g;
-    v = b2 * v + (T(1) - b2) * g.square();
-    p -= step_size * m / (v.sqrt() * inv_sqrt_bc2 + eps);
-  };
-  TwoWay* runner = split_runner();
   for (size_t i = 0; i < blocks_.size(); ++i) {
     const Index n = blocks_[i].size;
-    if (const Index h = runner ? split_point(n, 4.0 * double(n)) : 0)
-      run_halves(*runner, [&](int half) { half == 0 ? update(i, 0, h) : update(i, h, n - h); });
-    else
-      update(i, 0, n);
+    in_halves(n, 4.0 * double(n), [&](Index start, Index size) {  // elementwise: any split, the same values
+      auto p = VecMap<T>(blocks_[i].value, n).segment(start, size).array();
+      auto g = ConstVecMap<T>(blocks_[i].grad, n).segment(start, size).array();
+      auto m = m_[i].segment(start, size).array();
+      auto v = v_[i].segment(start, size).array();
+      m = b1 * m + (T(1) - b1) * g;
+      v = b2 * v + (T(1) - b2) * g.square();
+      p -= step_size * m / (v.sqrt() * inv_sqrt_bc2 + eps);
+    });
   }
 }
 

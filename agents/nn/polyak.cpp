@@ -9,15 +9,9 @@ void polyak_update(const Vec<T>& source, Vec<T>& target, double tau) {
   DOCKSIM_NN_CHECK(source.size() == target.size(), "polyak_update: sizes differ");
   DOCKSIM_NN_CHECK(tau >= 0.0 && tau <= 1.0, "polyak_update: tau must be in [0, 1]");
   const T t = static_cast<T>(tau);
-  const auto blend = [&](Index start, Index n) {  // elementwise: halves give the same values
+  in_halves(target.size(), 3.0 * double(target.size()), [&](Index start, Index n) {  // elementwise
     target.segment(start, n) = (T(1) - t) * target.segment(start, n) + t * source.segment(start, n);
-  };
-  const Index n = target.size();
-  TwoWay* runner = split_runner();
-  if (const Index h = runner ? split_point(n, 3.0 * double(n)) : 0)
-    run_halves(*runner, [&](int half) { half == 0 ? blend(0, h) : blend(h, n - h); });
-  else
-    blend(0, n);
+  });
 }
 
 template <typename T>

@@ -48,4 +48,19 @@ void run_halves(TwoWay& runner, const std::function<void(int)>& half);
 // multiple of 16 near n / 2, or 0 when the product is too small to gain from a second thread.
 Index split_point(Index n, double work);
 
+// part(start, size) over [0, n): as two halves cut at split_point(n, work) on the calling
+// thread's runner when there is one and the work pays for it, else once over the whole range
+// (then directly: no std::function, no allocation). What each part computes must depend only
+// on its own range (columns, or elements).
+template <class Part>
+void in_halves(Index n, double work, const Part& part) {
+  TwoWay* runner = split_runner();
+  const Index h = runner ? split_point(n, work) : 0;
+  if (h == 0) {
+    part(Index{0}, n);
+    return;
+  }
+  run_halves(*runner, [&](int i) { i == 0 ? part(Index{0}, h) : part(h, n - h); });
+}
+
 }  // namespace docksim::nn
